@@ -1,0 +1,100 @@
+cmake_minimum_required(VERSION 3.25)
+project(glint VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(GLINT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(GLINT_BUILD_TESTS "Build the test suite" ON)
+option(GLINT_BUILD_BENCH "Build the benchmarks" ON)
+
+# Dependencies: Debian 12 packages (scripts/install-deps.sh). OIIO and OCIO through
+# pkg-config: their CMake configs are broken on Debian (see ../shared/reference/build.md).
+find_package(PkgConfig REQUIRED)
+find_package(glm REQUIRED)
+find_package(TinyGLTF REQUIRED)
+pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
+pkg_check_modules(OCIO REQUIRED IMPORTED_TARGET OpenColorIO)
+find_package(TBB REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(fmt REQUIRED)
+
+add_library(glint_warnings INTERFACE)
+target_compile_options(glint_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow
+                       -Wno-missing-field-initializers)
+if(GLINT_SANITIZE)
+  target_compile_options(glint_warnings INTERFACE -fsanitize=address,undefined
+                         -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  target_link_options(glint_warnings INTERFACE -fsanitize=address,undefined)
+endif()
+if(CMAKE_BUILD_TYPE STREQUAL "Release")
+  # -march is not used: binaries must run on any x86-64 CI machine.
+  target_compile_options(glint_warnings INTERFACE -O3)
+endif()
+
+# One static library per module; the link lines state the allowed dependencies
+# (raster/ does not see shade/, parse/ does not see scene/).
+function(glint_module name)
+  cmake_parse_arguments(M "" "" "DEPS" ${ARGN})
+  file(GLOB srcs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/${name}/*.cpp)
+  if(NOT srcs)  # a module still being written: headers only
+    add_library(glint_${name} INTERFACE)
+    target_include_directories(glint_${name} INTERFACE ${PROJECT_SOURCE_DIR}/include)
+    target_link_libraries(glint_${name} INTERFACE glint_warnings glm::glm ${M_DEPS})
+    return()
+  endif()
+  add_library(glint_${name} STATIC ${srcs})
+  target_include_directories(glint_${name} PUBLIC ${PROJECT_SOURCE_DIR}/include
+                             PRIVATE ${PROJECT_SOURCE_DIR}/src)
+  target_link_libraries(glint_${name} PUBLIC glint_warnings glm::glm ${M_DEPS})
+endfunction()
+
+glint_module(core DEPS fmt::fmt)
+glint_module(parse DEPS glint_core)
+glint_module(geom DEPS glint_core)
+glint_module(scene DEPS glint_parse glint_geom TinyGLTF::TinyGLTF)
+glint_module(raster DEPS glint_core TBB::tbb)
+glint_module(shade DEPS glint_scene)
+glint_module(render DEPS glint_raster glint_shade glint_scene TBB::tbb)
+glint_module(color DEPS glint_core PkgConfig::OCIO)
+glint_module(io DEPS glint_core PkgConfig::OIIO)
+
+add_library(glint_lib INTERFACE)
+target_link_libraries(glint_lib INTERFACE glint_core glint_parse glint_geom glint_scene
+                      glint_raster glint_shade glint_render glint_color glint_io)
+
+file(GLOB cli_srcs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/cli/*.cpp)
+add_executable(glint ${cli_srcs})
+target_include_directories(glint PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(glint PRIVATE glint_lib CLI11::CLI11 fmt::fmt)
+
+# glref, the independent OpenGL (Mesa llvmpipe) reference renderer from ../shared, built as
+# its own program (not sanitized, not part of glint) when its source and OSMesa are present.
+set(GLINT_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH "The team's shared folder")
+find_library(OSMESA_LIBRARY OSMesa)
+find_path(NLOHMANN_JSON_INCLUDE nlohmann/json.hpp)
+if(EXISTS "${GLINT_SHARED_DIR}/tools/glref/glref.cpp" AND OSMESA_LIBRARY AND NLOHMANN_JSON_INCLUDE)
+  add_executable(glref "${GLINT_SHARED_DIR}/tools/glref/glref.cpp")
+  set_target_properties(glref PROPERTIES CXX_STANDARD 17 RUNTIME_OUTPUT_DIRECTORY
+                        "${PROJECT_BINARY_DIR}/glref")
+  target_compile_options(glref PRIVATE -O2 -w)
+  target_link_libraries(glref PRIVATE ${OSMESA_LIBRARY} PkgConfig::OIIO glm::glm)
+  set(GLINT_HAVE_GLREF ON)
+else()
+  message(STATUS "glref not built (needs ${GLINT_SHARED_DIR}/tools/glref, libosmesa6-dev, "
+                 "nlohmann-json3-dev): conformance tests will report skipped")
+  set(GLINT_HAVE_GLREF OFF)
+endif()
+
+if(GLINT_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(GLINT_BUILD_BENCH AND NOT GLINT_SANITIZE)
+  add_subdirectory(bench)
+endif()

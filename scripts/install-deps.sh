@@ -1,0 +1,29 @@
+#!/usr/bin/env bash
+# Installs every Debian 12 package glint needs to build, test and benchmark.
+# Idempotent: when everything is already installed it returns in well under a second.
+set -euo pipefail
+
+packages=(
+  build-essential cmake ninja-build pkg-config clang-format
+  libglm-dev libtinygltf-dev libopenimageio-dev openimageio-tools
+  libopencolorio-dev opencolorio-tools libtbb-dev libcli11-dev libfmt-dev
+  libgtest-dev libgmock-dev libbenchmark-dev
+  # glref, the independent OpenGL reference renderer the conformance tests compare against
+  libosmesa6-dev nlohmann-json3-dev
+  # fonts for labelled contact sheets
+  fonts-dejavu-core
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+[ ${#missing[@]} -eq 0 ] && exit 0
+
+if [ "$(id -u)" -ne 0 ]; then
+  echo "install-deps: missing packages: ${missing[*]}; run this script as root" >&2
+  exit 1
+fi
+export DEBIAN_FRONTEND=noninteractive
+apt-get update -q
+apt-get install -y -q --no-install-recommends "${missing[@]}"
