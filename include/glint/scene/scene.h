@@ -1,0 +1,116 @@
+// The immutable scene the renderer consumes: plain value types in world space, produced by
+// scene::build from the AST (and glTF). Not a scene graph; holds no parser state.
+#pragma once
+
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "glint/core/file_loc.h"
+#include "glint/core/math.h"
+#include "glint/geom/mesh.h"
+
+namespace glint {
+
+enum class ShadingModel {
+  flat,            // GL_FLAT with face normals, lit at the triangle's last vertex
+  flat_provoking,  // GL_FLAT on a smooth mesh: the last vertex's own lit colour
+  gouraud,         // per-vertex GL lighting, colours interpolated perspective-correctly
+  phong,           // per-sample lighting, reflection-vector specular (r.v)^s
+  blinn_phong,     // per-sample lighting, half-vector specular (n.h)^s (GL's term)
+};
+
+enum class LightType { point, directional, spot };
+enum class NormalsPolicy { normalize, rescale, none };  // GL_NORMALIZE / GL_RESCALE_NORMAL / off
+enum class CullMode { none, back, front };
+enum class Projection { perspective, orthographic };
+
+// Cutoff value meaning "no cone" (GL's GL_SPOT_CUTOFF 180).
+inline constexpr float kNoSpotCutoffDeg = 180.0f;
+
+struct Light {
+  std::string name;
+  LightType type = LightType::point;
+  vec3 position{0.0f};              // world space (point, spot)
+  vec3 direction{0.0f, 0.0f, -1.0f};// world space: travel direction (directional), cone axis (spot)
+  vec3 ambient{0.0f};
+  vec3 diffuse{1.0f};
+  vec3 specular{1.0f};
+  float constant_attenuation = 1.0f;
+  float linear_attenuation = 0.0f;
+  float quadratic_attenuation = 0.0f;
+  float cutoff_deg = kNoSpotCutoffDeg;  // [0, 90] or 180
+  float exponent = 0.0f;                // spot exponent, >= 0
+  FileLoc loc = kNoLoc;
+};
+
+struct Material {
+  std::string name;
+  vec3 ambient{0.2f};
+  vec3 diffuse{0.8f};
+  vec3 specular{0.0f};
+  vec3 emission{0.0f};
+  vec3 shininess{0.0f};  // per RGB channel; a single number fills all three
+  FileLoc loc = kNoLoc;
+};
+
+struct Object {
+  std::string name;
+  std::shared_ptr<const geom::Mesh> mesh;
+  mat4 model{1.0f};  // object -> world
+  Material front;
+  std::optional<Material> back;  // used for back faces when the light model is two-sided
+  ShadingModel shading = ShadingModel::gouraud;
+  NormalsPolicy normals = NormalsPolicy::normalize;
+  CullMode cull = CullMode::none;
+  FileLoc loc = kNoLoc;
+};
+
+struct Camera {
+  Projection projection = Projection::perspective;
+  vec3 position{0.0f, 0.0f, 5.0f};
+  vec3 look_at{0.0f};
+  vec3 up{0.0f, 1.0f, 0.0f};
+  float fov_y_deg = 45.0f;     // perspective: vertical field of view
+  float ortho_height = 2.0f;   // orthographic: view height in world units
+  float near_plane = 0.1f;
+  float far_plane = 100.0f;
+};
+
+struct ImageSettings {
+  int width = 640;
+  int height = 480;
+  int samples = 1;  // per pixel: 1, 4 or 16
+  vec3 background{0.0f};
+};
+
+struct LightModel {
+  vec3 ambient{0.2f};  // GL_LIGHT_MODEL_AMBIENT
+  bool two_sided = false;
+  bool local_viewer = false;
+  bool clamp = true;   // clamp lit colours to [0,1] as GL does; off keeps HDR values
+};
+
+struct OutputSettings {
+  std::string path;         // empty: the CLI picks SCENE.png; relative to the scene file
+  std::string colorspace;   // OCIO colour space for the output, or empty
+  std::string display;      // OCIO display (with view), or empty
+  std::string view;
+  int bit_depth = 0;        // 0 = the format's default (8 for PNG/JPEG/TIFF, 16 (half) for EXR)
+  FileLoc loc = kNoLoc;
+};
+
+struct Scene {
+  std::string source_path;  // the scene file as given
+  ImageSettings image;
+  Camera camera;
+  LightModel light_model;
+  std::vector<Light> lights;
+  std::vector<Object> objects;
+  OutputSettings output;
+  std::map<std::string, double> params;  // resolved parameter values (after --set), for metadata
+};
+
+}  // namespace glint
