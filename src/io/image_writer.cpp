@@ -1,0 +1,366 @@
+// The one file that talks to OpenImageIO: OIIO's bool + geterror() become glint::Error here.
+#include "glint/io/image_writer.h"
+
+#include <OpenImageIO/imageio.h>
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cerrno>
+#include <cmath>
+#include <cstdint>
+#include <filesystem>
+#include <memory>
+#include <set>
+#include <system_error>
+
+#include "glint/core/error.h"
+#include "glint/core/version.h"
+
+namespace glint::io {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+enum class Format { exr, png, tiff, jpeg, unknown };
+
+// Attempts at a free temporary name before giving up (others writing the same file).
+constexpr int kMaxTempAttempts = 1000;
+
+std::string quoted(const std::string& s) {
+  return "\"" + s + "\"";
+}
+
+Format format_of(const std::string& path) {
+  std::string ext = fs::path(path).extension().string();
+  for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
+  if (ext == ".exr") return Format::exr;
+  if (ext == ".png") return Format::png;
+  if (ext == ".tif" || ext == ".tiff") return Format::tiff;
+  if (ext == ".jpg" || ext == ".jpeg") return Format::jpeg;
+  return Format::unknown;
+}
+
+const char* format_name(Format f) {
+  switch (f) {
+    case Format::exr:
+      return "EXR";
+    case Format::png:
+      return "PNG";
+    case Format::tiff:
+      return "TIFF";
+    case Format::jpeg:
+      return "JPEG";
+    case Format::unknown:
+      break;
+  }
+  return "unknown";
+}
+
+[[noreturn]] void throw_unsupported(const std::string& path) {
+  throw Error("cannot write " + quoted(path) +
+              ": unsupported extension (use .png, .exr, .tif, .tiff, .jpg or .jpeg)");
+}
+
+bool type_allowed(Format f, PixelType t) {
+  switch (f) {
+    case Format::exr:
+      return t == PixelType::half || t == PixelType::float32;
+    case Format::png:
+    case Format::tiff:
+      return t == PixelType::uint8 || t == PixelType::uint16;
+    case Format::jpeg:
+      return t == PixelType::uint8;
+    case Format::unknown:
+      break;
+  }
+  return false;
+}
+
+const char* allowed_types(Format f) {
+  switch (f) {
+    case Format::exr:
+      return "half or float";
+    case Format::png:
+    case Format::tiff:
+      return "uint8 or uint16";
+    case Format::jpeg:
+      return "uint8";
+    case Format::unknown:
+      break;
+  }
+  return "none";
+}
+
+OIIO::TypeDesc oiio_type(PixelType t) {
+  switch (t) {
+    case PixelType::uint8:
+      return OIIO::TypeDesc::UINT8;
+    case PixelType::uint16:
+      return OIIO::TypeDesc::UINT16;
+    case PixelType::half:
+      return OIIO::TypeDesc::HALF;
+    case PixelType::float32:
+      return OIIO::TypeDesc::FLOAT;
+  }
+  return OIIO::TypeDesc::FLOAT;
+}
+
+// OIIO's float -> integer rule (fmath.h convert_type: clamp(round(x * max))), with roundf
+// rounding ties away from zero. Comparisons written so that NaN and -Inf give 0, +Inf max,
+// and no out-of-range float is converted to int.
+template <typename T>
+T quantize(float x) {
+  constexpr float kMax = float(T(~T(0)));
+  const float v = x * kMax;
+  if (!(v > 0.f)) return 0;
+  if (v >= kMax) return T(~T(0));
+  return T(std::lround(v));
+}
+
+template <typename T>
+std::vector<T> pack_rgb(const FloatImage& img, const int index[3]) {
+  const size_t n = size_t(img.width) * size_t(img.height);
+  const size_t stride = size_t(img.channels());
+  std::vector<T> out(3 * n);
+  for (size_t i = 0; i < n; ++i) {
+    for (size_t k = 0; k < 3; ++k) {
+      out[3 * i + k] = quantize<T>(img.pixels[i * stride + size_t(index[k])]);
+    }
+  }
+  return out;
+}
+
+void validate(const std::string& path, const FloatImage& img) {
+  const std::string what = "cannot write " + quoted(path) + ": ";
+  if (img.width <= 0 || img.height <= 0 || img.channels() <= 0) {
+    throw Error(what + "empty image (" + std::to_string(img.width) + "x" +
+                std::to_string(img.height) + ", " + std::to_string(img.channels()) + " channels)");
+  }
+  const size_t expected = size_t(img.width) * size_t(img.height) * size_t(img.channels());
+  if (img.pixels.size() != expected) {
+    throw Error(what + "the image has " + std::to_string(img.pixels.size()) + " samples, " +
+                std::to_string(expected) + " expected");
+  }
+  std::set<std::string> seen;
+  for (const std::string& name : img.channel_names) {
+    if (name.empty()) throw Error(what + "a channel has no name");
+    if (!seen.insert(name).second) throw Error(what + "duplicate channel " + quoted(name));
+  }
+}
+
+// Creates (O_EXCL) a free temporary file next to `path`, keeping its extension so that OIIO
+// picks the same format: "dir/.name.tmp-<pid>-<n>.ext".
+std::string reserve_temp(const std::string& path) {
+  const fs::path p(path);
+  const fs::path dir = p.parent_path().empty() ? fs::path(".") : p.parent_path();
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) {
+    throw Error("cannot write " + quoted(path) + ": directory " + quoted(dir.string()) +
+                (fs::exists(dir, ec) ? " is not a directory" : " does not exist"));
+  }
+  std::string prefix = ".";  // appended, not `"." + s`: GCC 12 warns falsely on that
+  prefix += p.stem().string();
+  prefix += ".tmp-" + std::to_string(::getpid()) + "-";
+  for (int n = 0; n < kMaxTempAttempts; ++n) {
+    const std::string tmp = (dir / (prefix + std::to_string(n) + p.extension().string())).string();
+    const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+    if (fd >= 0) {
+      ::close(fd);
+      return tmp;
+    }
+    if (errno != EEXIST) {
+      const std::string reason = std::generic_category().message(errno);
+      throw Error("cannot write " + quoted(path) + ": cannot create a temporary file in " +
+                  quoted(dir.string()) + ": " + reason);
+    }
+  }
+  throw Error("cannot write " + quoted(path) + ": no free temporary file name in " +
+              quoted(dir.string()));
+}
+
+// Removes the temporary file unless released.
+class TempFile {
+ public:
+  explicit TempFile(std::string path) : m_path(std::move(path)) {}
+  ~TempFile() {
+    if (!m_path.empty()) {
+      std::error_code ec;
+      fs::remove(m_path, ec);
+    }
+  }
+  TempFile(const TempFile&) = delete;
+  TempFile& operator=(const TempFile&) = delete;
+  const std::string& path() const { return m_path; }
+  void release() { m_path.clear(); }
+
+ private:
+  std::string m_path;
+};
+
+// The object's error, else OIIO's global one (create/open failures leave it there).
+template <typename T>
+std::string oiio_error(const T* object) {
+  std::string e = object ? object->geterror() : std::string();
+  if (e.empty()) e = OIIO::geterror();
+  while (!e.empty() && (e.back() == '\n' || e.back() == ' ')) e.pop_back();
+  return e.empty() ? "unknown OpenImageIO error" : e;
+}
+
+PixelType pixel_type_of(OIIO::TypeDesc t) {
+  if (t == OIIO::TypeDesc::UINT8) return PixelType::uint8;
+  if (t == OIIO::TypeDesc::UINT16) return PixelType::uint16;
+  if (t == OIIO::TypeDesc::HALF) return PixelType::half;
+  return PixelType::float32;  // float, and anything glint does not write
+}
+
+std::unique_ptr<OIIO::ImageInput> open_input(const std::string& path) {
+  std::error_code ec;
+  if (!fs::exists(path, ec)) throw Error("cannot read " + quoted(path) + ": no such file");
+  auto in = OIIO::ImageInput::open(path);
+  if (!in) throw Error("cannot read " + quoted(path) + ": " + oiio_error(in.get()));
+  return in;
+}
+
+}  // namespace
+
+bool is_supported_extension(const std::string& path) {
+  return format_of(path) != Format::unknown;
+}
+
+PixelType default_pixel_type(const std::string& path) {
+  switch (format_of(path)) {
+    case Format::exr:
+      return PixelType::half;
+    case Format::png:
+    case Format::tiff:
+    case Format::jpeg:
+      return PixelType::uint8;
+    case Format::unknown:
+      break;
+  }
+  throw_unsupported(path);
+}
+
+const char* to_string(PixelType type) {
+  switch (type) {
+    case PixelType::uint8:
+      return "uint8";
+    case PixelType::uint16:
+      return "uint16";
+    case PixelType::half:
+      return "half";
+    case PixelType::float32:
+      return "float";
+  }
+  return "?";
+}
+
+void write_image(const std::string& path, const FloatImage& img, const WriteOptions& options) {
+  const Format format = format_of(path);
+  if (format == Format::unknown) throw_unsupported(path);
+  if (!type_allowed(format, options.type)) {
+    throw Error("cannot write " + quoted(path) + ": " + format_name(format) + " cannot store " +
+                to_string(options.type) + " pixels (use " + allowed_types(format) + ")");
+  }
+  validate(path, img);
+
+  OIIO::ImageSpec spec;
+  std::vector<float> float_data;  // EXR: the image as is
+  std::vector<uint8_t> u8_data;
+  std::vector<uint16_t> u16_data;
+  const void* data = nullptr;
+  OIIO::TypeDesc data_type;
+  if (format == Format::exr) {
+    spec = OIIO::ImageSpec(img.width, img.height, img.channels(), oiio_type(options.type));
+    spec.channelnames = img.channel_names;
+    const auto a = std::find(img.channel_names.begin(), img.channel_names.end(), "A");
+    spec.alpha_channel = a == img.channel_names.end() ? -1 : int(a - img.channel_names.begin());
+    spec.attribute("compression", "zip");
+    data = img.pixels.data();
+    data_type = OIIO::TypeDesc::FLOAT;  // OIIO converts to half itself
+  } else {
+    int index[3] = {-1, -1, -1};
+    const char* names[3] = {"R", "G", "B"};
+    for (int k = 0; k < 3; ++k) {
+      const auto it = std::find(img.channel_names.begin(), img.channel_names.end(), names[k]);
+      if (it == img.channel_names.end()) {
+        throw Error("cannot write " + quoted(path) + ": " + format_name(format) +
+                    " output needs channels R, G and B; the image has no " + quoted(names[k]));
+      }
+      index[k] = int(it - img.channel_names.begin());
+    }
+    spec = OIIO::ImageSpec(img.width, img.height, 3, oiio_type(options.type));
+    spec.channelnames = {"R", "G", "B"};
+    if (options.type == PixelType::uint8) {
+      u8_data = pack_rgb<uint8_t>(img, index);
+      data = u8_data.data();
+      data_type = OIIO::TypeDesc::UINT8;
+    } else {
+      u16_data = pack_rgb<uint16_t>(img, index);
+      data = u16_data.data();
+      data_type = OIIO::TypeDesc::UINT16;
+    }
+  }
+  spec.attribute("Software", std::string("glint ") + kVersion);
+  for (const auto& [key, value] : options.metadata) {
+    if (key.empty()) throw Error("cannot write " + quoted(path) + ": metadata with an empty name");
+    spec.attribute(key, value);
+  }
+
+  TempFile tmp(reserve_temp(path));
+  auto out = OIIO::ImageOutput::create(tmp.path());
+  if (!out) throw Error("cannot write " + quoted(path) + ": " + oiio_error(out.get()));
+  if (!out->open(tmp.path(), spec)) {
+    throw Error("cannot write " + quoted(path) + ": " + oiio_error(out.get()));
+  }
+  const bool wrote = out->write_image(data_type, data);
+  const bool closed = out->close();
+  if (!wrote || !closed) {
+    throw Error("cannot write " + quoted(path) + ": " + oiio_error(out.get()));
+  }
+  out.reset();
+  std::error_code ec;
+  fs::rename(tmp.path(), path, ec);
+  if (ec) {
+    throw Error("cannot write " + quoted(path) + ": cannot rename " + quoted(tmp.path()) +
+                " to it: " + ec.message());
+  }
+  tmp.release();
+}
+
+FloatImage read_image(const std::string& path) {
+  auto in = open_input(path);
+  const OIIO::ImageSpec& spec = in->spec();
+  FloatImage img;
+  img.width = spec.width;
+  img.height = spec.height;
+  img.channel_names = spec.channelnames;
+  img.pixels.resize(size_t(spec.width) * size_t(spec.height) * size_t(spec.nchannels));
+  if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, img.pixels.data())) {
+    throw Error("cannot read " + quoted(path) + ": " + oiio_error(in.get()));
+  }
+  in->close();
+  return img;
+}
+
+ImageFileInfo read_image_info(const std::string& path) {
+  auto in = open_input(path);
+  const OIIO::ImageSpec& spec = in->spec();
+  ImageFileInfo info;
+  info.width = spec.width;
+  info.height = spec.height;
+  info.channel_names = spec.channelnames;
+  info.type = pixel_type_of(spec.channelformats.empty() ? spec.format : spec.channelformats[0]);
+  for (const OIIO::ParamValue& p : spec.extra_attribs) {
+    if (p.type() == OIIO::TypeDesc::STRING) {
+      info.metadata.emplace_back(p.name().string(), p.get_string());
+    }
+  }
+  in->close();
+  return info;
+}
+
+}  // namespace glint::io
