@@ -1,0 +1,25 @@
+// Turns the text of one source file into tokens with locations. Comments and whitespace are
+// dropped; lexical mistakes (unterminated strings and comments, bad numbers or units, NUL
+// bytes, invalid UTF-8, stray characters) become diagnostics and the lexer carries on.
+// Does not parse: the token stream has no structure.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "glint/core/diagnostic.h"
+#include "glint/core/source_manager.h"
+#include "glint/parse/token.h"
+
+namespace glint::parse {
+
+// Larger sources are refused: FileLoc columns and offsets are 32-bit, and no hand-written
+// scene comes near this (meshes of millions of triangles belong in glTF).
+inline constexpr size_t kMaxSourceBytes = size_t(256) << 20;
+
+// Tokens of `file` from byte `begin` on, always ending with one TokenKind::eof token.
+std::vector<Token> lex(uint32_t file, const SourceManager& sources, Diagnostics& diags,
+                       size_t begin = 0);
+
+}  // namespace glint::parse

@@ -1,0 +1,37 @@
+// Tokens of the .glint language, as the lexer produces them. Each keeps its FileLoc.
+// Does not know which keys exist (parse/schema.h) or what values mean (scene/build).
+#pragma once
+
+#include <string>
+
+#include "glint/core/file_loc.h"
+#include "glint/parse/ast.h"
+
+namespace glint::parse {
+
+enum class TokenKind {
+  identifier,  // key, keyword value or name: [A-Za-z_][A-Za-z0-9_]*
+  number,      // -1.5e3, 42, 45deg, 0.7rad
+  string,      // "..." with the escapes already resolved
+  param_ref,   // $name (text holds the name without '$')
+  lbrace,      // {
+  rbrace,      // }
+  lbracket,    // [
+  rbracket,    // ]
+  equals,      // =
+  eof,
+};
+
+struct Token {
+  TokenKind kind = TokenKind::eof;
+  FileLoc loc = kNoLoc;
+  std::string text;  // identifier, string contents, param name
+  double number = 0.0;
+  ast::Unit unit = ast::Unit::none;
+  bool is_integer = false;  // written without '.', exponent or unit
+};
+
+// How a token is named in messages: `number 4`, `identifier foo`, `'{'`, `end of file`.
+std::string describe(const Token& t);
+
+}  // namespace glint::parse

@@ -1,0 +1,242 @@
+#include "glint/core/diagnostic.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+
+#include "glint/core/source_manager.h"
+
+namespace glint {
+
+namespace {
+
+// Tabs in echoed source lines expand to this many columns, so that the caret line (which is
+// made of spaces) lines up whatever the terminal's tab setting.
+constexpr uint32_t kTabWidth = 8;
+// Echoed lines longer than this many columns are cut to a window around the caret (a
+// minified or hostile file can have a 100000-character line).
+constexpr uint32_t kMaxEchoColumns = 100;
+// How much of the line before the caret the window keeps.
+constexpr uint32_t kEchoContext = 40;
+static_assert(kEchoContext < kMaxEchoColumns);
+
+// Length of the UTF-8 sequence starting at s[i], or 0 when the bytes there are not valid UTF-8.
+size_t utf8_sequence_length(std::string_view s, size_t i) {
+  auto b = static_cast<unsigned char>(s[i]);
+  size_t n = b < 0x80 ? 1 : (b >> 5) == 0x6 ? 2 : (b >> 4) == 0xe ? 3 : (b >> 3) == 0x1e ? 4 : 0;
+  if (n == 0 || i + n > s.size()) return 0;
+  for (size_t k = 1; k < n; ++k) {
+    if ((static_cast<unsigned char>(s[i + k]) & 0xc0) != 0x80) return 0;
+  }
+  if (n == 2 && b < 0xc2) return 0;  // overlong
+  return n;
+}
+
+// A source line made printable: tabs expanded, control characters and invalid UTF-8 bytes
+// shown as '?'. `columns[i]` is the display column (0-based) of byte i; columns[size] = end.
+struct DisplayLine {
+  std::string text;
+  std::vector<uint32_t> columns;
+  std::vector<size_t> offsets;  // offsets[c] = byte offset in `text` of display column c
+};
+
+DisplayLine make_display_line(std::string_view line) {
+  DisplayLine d;
+  d.columns.resize(line.size() + 1);
+  uint32_t col = 0;
+  size_t i = 0;
+  while (i < line.size()) {
+    auto b = static_cast<unsigned char>(line[i]);
+    if (b == '\t') {
+      uint32_t next = (col / kTabWidth + 1) * kTabWidth;
+      d.columns[i] = col;
+      for (uint32_t c = col; c < next; ++c) d.offsets.push_back(d.text.size() + (c - col));
+      d.text.append(next - col, ' ');
+      col = next;
+      ++i;
+      continue;
+    }
+    size_t n = utf8_sequence_length(line, i);
+    if (n <= 1 && (b < 0x20 || b == 0x7f || n == 0)) {
+      d.columns[i] = col;
+      d.offsets.push_back(d.text.size());
+      d.text += '?';
+      ++col;
+      ++i;
+      continue;
+    }
+    for (size_t k = 0; k < n; ++k) d.columns[i + k] = col;
+    d.offsets.push_back(d.text.size());
+    d.text.append(line.substr(i, n));
+    ++col;  // one column per code point (no East Asian wide characters in scene keywords)
+    i += n;
+  }
+  d.columns[line.size()] = col;
+  d.offsets.push_back(d.text.size());
+  return d;
+}
+
+const char* severity_name(Severity s) {
+  switch (s) {
+    case Severity::error:
+      return "error";
+    case Severity::warning:
+      return "warning";
+    case Severity::note:
+      return "note";
+  }
+  return "error";
+}
+
+std::string location_prefix(FileLoc loc, const SourceManager& sources) {
+  if (loc.file == FileLoc::kNoFile || loc.file >= sources.file_count()) return {};
+  const std::string& name = sources.name(loc.file);
+  if (loc.line == 0) return name + ": ";
+  return fmt::format("{}:{}:{}: ", name, loc.line, loc.column);
+}
+
+}  // namespace
+
+void Diagnostics::error(FileLoc loc, std::string message, std::string hint) {
+  ++m_error_count;
+  m_dropping = m_error_count > kMaxErrors;
+  if (m_dropping) return;
+  m_items.push_back({Severity::error, loc, std::move(message), std::move(hint)});
+}
+
+void Diagnostics::warning(FileLoc loc, std::string message, std::string hint) {
+  m_dropping = m_error_count >= kMaxErrors;
+  if (m_dropping) return;
+  m_items.push_back({Severity::warning, loc, std::move(message), std::move(hint)});
+}
+
+void Diagnostics::note(FileLoc loc, std::string message) {
+  if (m_dropping) return;  // notes belong to the diagnostic before them
+  m_items.push_back({Severity::note, loc, std::move(message), {}});
+}
+
+void Diagnostics::append(const Diagnostics& other) {
+  size_t replayed = 0;
+  for (const Diagnostic& d : other.m_items) {
+    switch (d.severity) {
+      case Severity::error:
+        error(d.loc, d.message, d.hint);
+        ++replayed;
+        break;
+      case Severity::warning:
+        warning(d.loc, d.message, d.hint);
+        break;
+      case Severity::note:
+        note(d.loc, d.message);
+        break;
+    }
+  }
+  // Errors `other` counted but did not keep still count here.
+  m_error_count += other.m_error_count - replayed;
+}
+
+std::string format_diagnostic(const Diagnostic& d, const SourceManager& sources) {
+  std::string out = location_prefix(d.loc, sources);
+  out += severity_name(d.severity);
+  out += ": ";
+  out += d.message;
+  out += '\n';
+  if (d.loc.valid() && d.loc.file < sources.file_count()) {
+    std::string_view line = sources.line_text(d.loc.file, d.loc.line);
+    DisplayLine shown = make_display_line(line);
+    size_t first = std::min<size_t>(d.loc.column > 0 ? d.loc.column - 1 : 0, line.size());
+    size_t last = std::min<size_t>(first + std::max<uint32_t>(d.loc.length, 1), line.size());
+    uint32_t start_col = shown.columns[first];
+    uint32_t end_col = last > first ? shown.columns[last] : start_col + 1;
+    if (end_col <= start_col) end_col = start_col + 1;
+    uint32_t total = uint32_t(shown.offsets.size() - 1);
+    uint32_t begin = 0, end = total;
+    if (total > kMaxEchoColumns) {
+      begin = start_col > kEchoContext ? std::min(start_col - kEchoContext, total) : 0;
+      end = std::min(total, begin + kMaxEchoColumns);
+    }
+    std::string echo =
+        shown.text.substr(shown.offsets[begin], shown.offsets[end] - shown.offsets[begin]);
+    uint32_t shift = 0;
+    if (begin > 0) {
+      echo = "..." + echo;
+      shift = 3;
+    }
+    if (end < total) echo += "...";
+    out += fmt::format("{:>5} | {}\n", d.loc.line, echo);
+    end_col = std::max(std::min(end_col, std::max(end, start_col + 1)), start_col + 1);
+    out += "      | ";
+    out.append(start_col - begin + shift, ' ');
+    out += '^';
+    out.append(end_col - start_col - 1, '~');
+    out += '\n';
+  }
+  if (!d.hint.empty()) out += "hint: " + d.hint + "\n";
+  // The include chain of the file the diagnostic is in, innermost first. Bounded by the file
+  // count so that a corrupt chain cannot loop.
+  if (d.loc.file != FileLoc::kNoFile && d.loc.file < sources.file_count()) {
+    FileLoc from = sources.included_from(d.loc.file);
+    for (size_t guard = 0; from.file != FileLoc::kNoFile && from.file < sources.file_count() &&
+                           guard < sources.file_count();
+         ++guard) {
+      out += location_prefix(from, sources) + "note: included from here\n";
+      from = sources.included_from(from.file);
+    }
+  }
+  return out;
+}
+
+std::string format_diagnostics(const Diagnostics& d, const SourceManager& sources) {
+  std::string out;
+  for (const Diagnostic& item : d.items()) out += format_diagnostic(item, sources);
+  size_t kept = size_t(std::count_if(d.items().begin(), d.items().end(), [](const Diagnostic& x) {
+    return x.severity == Severity::error;
+  }));
+  if (d.error_count() > kept) {
+    out += fmt::format("{} error{} generated.\n", d.error_count(), d.error_count() == 1 ? "" : "s");
+  }
+  return out;
+}
+
+namespace {
+
+// Optimal string alignment distance (Levenshtein plus adjacent transpositions).
+size_t edit_distance(std::string_view a, std::string_view b) {
+  std::vector<std::vector<size_t>> dp(a.size() + 1, std::vector<size_t>(b.size() + 1));
+  for (size_t i = 0; i <= a.size(); ++i) dp[i][0] = i;
+  for (size_t j = 0; j <= b.size(); ++j) dp[0][j] = j;
+  for (size_t i = 1; i <= a.size(); ++i) {
+    for (size_t j = 1; j <= b.size(); ++j) {
+      size_t cost = a[i - 1] == b[j - 1] ? 0 : 1;
+      dp[i][j] = std::min({dp[i - 1][j] + 1, dp[i][j - 1] + 1, dp[i - 1][j - 1] + cost});
+      if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1]) {
+        dp[i][j] = std::min(dp[i][j], dp[i - 2][j - 2] + 1);
+      }
+    }
+  }
+  return dp[a.size()][b.size()];
+}
+
+// Words longer than this are not compared: the quadratic table must stay small.
+constexpr size_t kMaxMatchLength = 64;
+
+}  // namespace
+
+std::string closest_match(const std::string& word, const std::vector<std::string>& candidates) {
+  if (word.empty() || word.size() > kMaxMatchLength) return {};
+  // Allow about one edit per three characters, at least one.
+  size_t limit = std::max<size_t>(1, word.size() / 3);
+  std::string best;
+  size_t best_distance = limit + 1;
+  for (const std::string& c : candidates) {
+    if (c == word || c.size() > kMaxMatchLength) continue;
+    size_t dist = edit_distance(word, c);
+    if (dist < best_distance) {
+      best_distance = dist;
+      best = c;
+    }
+  }
+  return best;
+}
+
+}  // namespace glint

@@ -1,0 +1,151 @@
+#include "glint/parse/schema.h"
+
+#include <array>
+
+namespace glint::parse {
+
+namespace {
+
+using enum BlockRule;
+
+constexpr std::array kImageKeys{
+    KeySpec{"size", 2, none, nullptr, "size WIDTH HEIGHT"},
+    KeySpec{"samples", 1, none, nullptr, "samples 1|4|16"},
+    KeySpec{"background", 1, none, nullptr, "background [R G B]"},
+};
+constexpr BlockSchema kImage{"image", kImageKeys};
+
+constexpr std::array kCameraKeys{
+    KeySpec{"projection", 1, none, nullptr, "projection perspective|orthographic"},
+    KeySpec{"position", 1, none, nullptr, "position [X Y Z]"},
+    KeySpec{"look_at", 1, none, nullptr, "look_at [X Y Z]"},
+    KeySpec{"up", 1, none, nullptr, "up [X Y Z]"},
+    KeySpec{"fov", 1, none, nullptr, "fov ANGLE (e.g. fov 45deg)"},
+    KeySpec{"height", 1, none, nullptr, "height NUMBER"},
+    KeySpec{"near", 1, none, nullptr, "near NUMBER"},
+    KeySpec{"far", 1, none, nullptr, "far NUMBER"},
+};
+constexpr BlockSchema kCamera{"camera", kCameraKeys};
+
+constexpr std::array kLightingKeys{
+    KeySpec{"two_sided", 1, none, nullptr, "two_sided on|off"},
+    KeySpec{"local_viewer", 1, none, nullptr, "local_viewer on|off"},
+    KeySpec{"clamp", 1, none, nullptr, "clamp on|off"},
+};
+constexpr BlockSchema kLighting{"lighting", kLightingKeys};
+
+constexpr std::array kLightKeys{
+    KeySpec{"position", 1, none, nullptr, "position [X Y Z]"},
+    KeySpec{"direction", 1, none, nullptr, "direction [X Y Z]"},
+    KeySpec{"ambient", 1, none, nullptr, "ambient [R G B]"},
+    KeySpec{"diffuse", 1, none, nullptr, "diffuse [R G B]"},
+    KeySpec{"specular", 1, none, nullptr, "specular [R G B]"},
+    KeySpec{"attenuation", 1, none, nullptr, "attenuation [CONSTANT LINEAR QUADRATIC]"},
+    KeySpec{"cutoff", 1, none, nullptr, "cutoff ANGLE (e.g. cutoff 30deg)"},
+    KeySpec{"exponent", 1, none, nullptr, "exponent NUMBER"},
+};
+constexpr BlockSchema kLight{"light", kLightKeys};
+
+#define GLINT_MATERIAL_KEYS                                                \
+  KeySpec{"ambient", 1, none, nullptr, "ambient [R G B]"},                 \
+      KeySpec{"diffuse", 1, none, nullptr, "diffuse [R G B]"},             \
+      KeySpec{"specular", 1, none, nullptr, "specular [R G B]"},           \
+      KeySpec{"emission", 1, none, nullptr, "emission [R G B]"}, KeySpec { \
+    "shininess", 1, none, nullptr, "shininess NUMBER | [R G B]"            \
+  }
+
+constexpr std::array kBackMaterialKeys{GLINT_MATERIAL_KEYS};
+constexpr BlockSchema kBackMaterial{"back", kBackMaterialKeys};
+
+constexpr std::array kMaterialKeys{
+    GLINT_MATERIAL_KEYS,
+    KeySpec{"back", 0, required, &kBackMaterial, "back { ... }"},
+};
+constexpr BlockSchema kMaterial{"material", kMaterialKeys};
+#undef GLINT_MATERIAL_KEYS
+
+constexpr std::array kHeightfieldKeys{
+    KeySpec{"subdiv", 1, none, nullptr, "subdiv N"},
+    KeySpec{"amplitude", 1, none, nullptr, "amplitude NUMBER"},
+    KeySpec{"frequency", 1, none, nullptr, "frequency NUMBER"},
+};
+constexpr BlockSchema kHeightfield{"heightfield", kHeightfieldKeys};
+
+constexpr std::array kMeshKeys{
+    KeySpec{"positions", 1, none, nullptr, "positions [[X Y Z] ...]"},
+    KeySpec{"indices", 1, none, nullptr, "indices [I J K ...]"},
+    KeySpec{"normals", 1, none, nullptr, "normals [[X Y Z] ...]"},
+    KeySpec{"weighting", 1, none, nullptr, "weighting uniform|area|angle"},
+    KeySpec{"crease", 1, none, nullptr, "crease ANGLE"},
+};
+constexpr BlockSchema kMesh{"mesh", kMeshKeys};
+
+constexpr std::array kObjectKeys{
+    KeySpec{"icosphere", 1, none, nullptr, "icosphere SUBDIV"},
+    KeySpec{"sphere_normals", 1, none, nullptr, "sphere_normals exact|averaged"},
+    KeySpec{"uv_sphere", 1, none, nullptr, "uv_sphere [SEGMENTS RINGS]"},
+    KeySpec{"cube", 1, none, nullptr, "cube SUBDIV"},
+    KeySpec{"plane", 1, none, nullptr, "plane SUBDIV"},
+    KeySpec{"cylinder", 1, none, nullptr, "cylinder SEGMENTS"},
+    KeySpec{"cone", 1, none, nullptr, "cone SEGMENTS"},
+    KeySpec{"torus", 1, none, nullptr,
+            "torus [MAJOR_SEGMENTS MINOR_SEGMENTS MAJOR_RADIUS MINOR_RADIUS]"},
+    KeySpec{"heightfield", 0, required, &kHeightfield, "heightfield { subdiv N ... }"},
+    KeySpec{"mesh", 0, required, &kMesh, "mesh { positions [...] indices [...] }"},
+    KeySpec{"translate", 1, none, nullptr, "translate [X Y Z]", true},
+    KeySpec{"rotate", 2, none, nullptr, "rotate ANGLE [X Y Z]", true},
+    KeySpec{"scale", 1, none, nullptr, "scale S | [SX SY SZ]", true},
+    KeySpec{"matrix", 1, none, nullptr, "matrix [16 numbers, column-major]", true},
+    KeySpec{"material", 1, instead, &kMaterial, "material NAME | material { ... }"},
+    KeySpec{"shading", 1, none, nullptr, "shading flat|flat_provoking|gouraud|phong|blinn_phong"},
+    KeySpec{"cull", 1, none, nullptr, "cull back|front|none"},
+    KeySpec{"normals", 1, none, nullptr, "normals normalize|rescale|none"},
+};
+constexpr BlockSchema kObject{"object", kObjectKeys};
+
+constexpr std::array kOutputKeys{
+    KeySpec{"file", 1, none, nullptr, "file \"PATH\""},
+    KeySpec{"colorspace", 1, none, nullptr, "colorspace \"NAME\""},
+    KeySpec{"display", 1, none, nullptr, "display \"NAME\""},
+    KeySpec{"view", 1, none, nullptr, "view \"NAME\""},
+    KeySpec{"bit_depth", 1, none, nullptr, "bit_depth 8|16|32"},
+};
+constexpr BlockSchema kOutput{"output", kOutputKeys};
+
+constexpr std::array kRootKeys{
+    KeySpec{"glint", 1, none, nullptr, "glint 1"},
+    KeySpec{"param", 1, none, nullptr, "param NAME = VALUE", true},
+    KeySpec{"include", 1, none, nullptr, "include \"PATH\"", true},
+    KeySpec{"image", 0, required, &kImage, "image { ... }"},
+    KeySpec{"camera", 0, required, &kCamera, "camera { ... }"},
+    KeySpec{"ambient", 1, none, nullptr, "ambient [R G B]"},
+    KeySpec{"lighting", 0, required, &kLighting, "lighting { ... }"},
+    KeySpec{"light", 2, required, &kLight, "light NAME point|directional|spot { ... }", true},
+    KeySpec{"material", 1, required, &kMaterial, "material NAME { ... }", true},
+    KeySpec{"object", 1, required, &kObject, "object NAME { ... }", true},
+    KeySpec{"output", 0, required, &kOutput, "output { ... }"},
+};
+constexpr BlockSchema kRoot{"top level", kRootKeys};
+
+}  // namespace
+
+const KeySpec* BlockSchema::find(std::string_view key) const {
+  for (const KeySpec& k : keys) {
+    if (k.key == key) return &k;
+  }
+  return nullptr;
+}
+
+std::vector<std::string> BlockSchema::key_names() const {
+  std::vector<std::string> names;
+  for (const KeySpec& k : keys) {
+    if (k.key != "glint") names.emplace_back(k.key);
+  }
+  return names;
+}
+
+const BlockSchema& root_schema() {
+  return kRoot;
+}
+
+}  // namespace glint::parse

@@ -1,0 +1,39 @@
+#include "glint/scene/load.h"
+
+#include <fmt/format.h>
+
+#include "glint/parse/parser.h"
+
+namespace glint::scene {
+
+namespace {
+
+std::optional<Scene> parse_and_build(uint32_t file, const LoadOptions& options,
+                                     SourceManager& sources, Diagnostics& diags) {
+  ast::Document doc = parse::parse_document(file, sources, diags);
+  // Stop between stages: building a document with syntax errors would only add noise.
+  if (diags.has_errors()) return std::nullopt;
+  return build(doc, options, sources, diags);
+}
+
+}  // namespace
+
+std::optional<Scene> load_scene(const std::string& path, const LoadOptions& options,
+                                SourceManager& sources, Diagnostics& diags) {
+  std::string error;
+  std::optional<uint32_t> file = sources.load(path, kNoLoc, error);
+  if (!file) {
+    diags.error(kNoLoc, fmt::format("cannot read scene file \"{}\": {}", path, error));
+    return std::nullopt;
+  }
+  return parse_and_build(*file, options, sources, diags);
+}
+
+std::optional<Scene> load_scene_text(const std::string& name, std::string text,
+                                     const LoadOptions& options, SourceManager& sources,
+                                     Diagnostics& diags) {
+  uint32_t file = sources.add(name, std::move(text));
+  return parse_and_build(file, options, sources, diags);
+}
+
+}  // namespace glint::scene

@@ -1,0 +1,53 @@
+#include "glint/core/source_manager.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+namespace glint {
+namespace {
+
+TEST(SourceManager, LineLookup) {
+  SourceManager sm;
+  uint32_t f = sm.add("a.glint", "first\nsecond\r\n\nlast");
+  EXPECT_EQ(sm.name(f), "a.glint");
+  EXPECT_EQ(sm.line_text(f, 1), "first");
+  EXPECT_EQ(sm.line_text(f, 2), "second");  // \r stripped
+  EXPECT_EQ(sm.line_text(f, 3), "");
+  EXPECT_EQ(sm.line_text(f, 4), "last");
+  EXPECT_EQ(sm.line_text(f, 5), "");  // past the end
+  EXPECT_EQ(sm.line_text(f, 0), "");
+}
+
+TEST(SourceManager, TrailingNewlineAndIncludedFrom) {
+  SourceManager sm;
+  uint32_t a = sm.add("a", "x\n");
+  uint32_t b = sm.add("b", "y", FileLoc{a, 1, 1, 7});
+  EXPECT_EQ(sm.file_count(), 2u);
+  EXPECT_EQ(sm.line_text(a, 1), "x");
+  EXPECT_EQ(sm.line_text(a, 2), "");
+  EXPECT_EQ(sm.included_from(a).file, FileLoc::kNoFile);
+  EXPECT_EQ(sm.included_from(b).file, a);
+  EXPECT_EQ(sm.included_from(b).length, 7u);
+}
+
+TEST(SourceManager, LoadsFilesAndReportsErrors) {
+  auto path = std::filesystem::temp_directory_path() / "glint_sm_test.glint";
+  { std::ofstream(path) << "glint 1\nimage { }\n"; }
+  SourceManager sm;
+  std::string error;
+  auto id = sm.load(path.string(), kNoLoc, error);
+  ASSERT_TRUE(id);
+  EXPECT_EQ(sm.text(*id), "glint 1\nimage { }\n");
+  EXPECT_EQ(sm.line_text(*id, 2), "image { }");
+  std::filesystem::remove(path);
+
+  EXPECT_FALSE(sm.load("/nonexistent/dir/x.glint", kNoLoc, error));
+  EXPECT_EQ(error, "No such file or directory");
+  EXPECT_FALSE(sm.load(std::filesystem::temp_directory_path().string(), kNoLoc, error));
+  EXPECT_EQ(error, "Is a directory");
+}
+
+}  // namespace
+}  // namespace glint
