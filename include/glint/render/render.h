@@ -1,0 +1,53 @@
+// Renders a Scene into a scene-linear float RGBA image: vertex stage, clipping and setup,
+// binning, then per tile rasterization into a visibility buffer and a shading pass. The
+// visibility is kept, so a change to shading-only parameters (materials, light colours,
+// spot exponent and cutoff, attenuation, shading model, light-model flags) re-shades without
+// rasterizing again. Does not do colour management or file output.
+#pragma once
+
+#include <cstddef>
+#include <memory>
+
+#include "glint/core/image.h"
+#include "glint/scene/scene.h"
+
+namespace glint::render {
+
+struct RenderOptions {
+  int threads = 0;            // tile-pass threads; 0 = all cores. The image does not depend on it.
+  bool debug_layers = false;  // add per-term layers (ambient, diffuse, specular, emission)
+  int debug_light = -1;       // with debug_layers: also n.l, spot and attenuation of this light
+};
+
+// What visible-surface determination produced for one scene's geometry: transformed
+// vertices, triangle setup and the visibility buffer. Immutable; opaque to callers.
+class VisibleFrame;
+
+// Work counts of one render (for benchmarks and --verbose); independent of thread count.
+struct RenderStats {
+  size_t triangles = 0;             // submitted
+  size_t triangles_rasterized = 0;  // after clipping, culling and dropping degenerates
+  size_t shaded = 0;                // shading-model evaluations (once per pixel and triangle)
+  size_t covered_samples = 0;       // samples with a visible triangle
+  // Wall time per stage, in milliseconds (these do depend on the machine).
+  double vertex_ms = 0, setup_ms = 0, lighting_ms = 0, tiles_ms = 0;
+};
+
+struct RenderResult {
+  FloatImage image;  // channels R, G, B, A (+ debug layers)
+  std::shared_ptr<const VisibleFrame> visible;
+  RenderStats stats;
+};
+
+// Throws glint::Error only for limits the builder cannot know (e.g. too many triangles).
+RenderResult render(const Scene& scene, const RenderOptions& options);
+
+// True when `b` differs from the scene `visible` was made from only in shading parameters,
+// so reshade() applies. `why` gets the first difference otherwise.
+bool can_reshade(const VisibleFrame& visible, const Scene& b, std::string* why = nullptr);
+
+// Shades `scene` from stored visibility. Throws glint::Error when can_reshade() is false.
+// The result equals render(scene, options).image bit for bit.
+FloatImage reshade(const VisibleFrame& visible, const Scene& scene, const RenderOptions& options);
+
+}  // namespace glint::render

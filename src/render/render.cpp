@@ -1,0 +1,183 @@
+#include "glint/render/render.h"
+
+#include <tbb/blocked_range2d.h>
+#include <tbb/info.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+#include <fmt/format.h>
+
+#include <atomic>
+#include <chrono>
+
+#include "glint/core/error.h"
+#include "glint/raster/raster.h"
+#include "render/shading_pass.h"
+#include "render/vertex_stage.h"
+#include "render/visible_frame.h"
+
+namespace glint::render {
+namespace {
+
+int resolve_threads(int requested) {
+  return requested > 0 ? requested : tbb::info::default_concurrency();
+}
+
+GeometryKey geometry_key(const Scene& scene) {
+  GeometryKey k;
+  k.camera = scene.camera;
+  k.width = scene.image.width;
+  k.height = scene.image.height;
+  k.samples = scene.image.samples;
+  for (const Object& o : scene.objects)
+    k.objects.push_back({o.mesh, o.model, o.cull, o.normals});
+  return k;
+}
+
+bool same_camera(const Camera& a, const Camera& b) {
+  return a.projection == b.projection && a.position == b.position && a.look_at == b.look_at &&
+         a.up == b.up && a.fov_y_deg == b.fov_y_deg && a.ortho_height == b.ortho_height &&
+         a.near_plane == b.near_plane && a.far_plane == b.far_plane;
+}
+
+// Meshes are compared by content, so a scene built again from the same text (a parameter
+// sweep) re-shades: a memcmp of the buffers is far cheaper than rasterizing.
+bool same_mesh(const geom::Mesh& a, const geom::Mesh& b) {
+  return &a == &b || (a.positions == b.positions && a.indices == b.indices &&
+                      a.normals == b.normals && a.face_normals == b.face_normals);
+}
+
+raster::Cull to_raster(CullMode c) {
+  switch (c) {
+    case CullMode::back:
+      return raster::Cull::back;
+    case CullMode::front:
+      return raster::Cull::front;
+    case CullMode::none:
+      return raster::Cull::none;
+  }
+  return raster::Cull::none;
+}
+
+FloatImage make_image(const Scene& scene, const RenderOptions& options) {
+  FloatImage img;
+  img.width = scene.image.width;
+  img.height = scene.image.height;
+  img.channel_names = output_channels(options);
+  img.pixels.assign(size_t(img.width) * size_t(img.height) * img.channel_names.size(), 0.0f);
+  return img;
+}
+
+// Runs `tile(x0, y0, x1, y1)` over all kTileSize² tiles in parallel.
+template <class F>
+void for_each_tile(int width, int height, F&& tile) {
+  const int tx = (width + raster::kTileSize - 1) / raster::kTileSize;
+  const int ty = (height + raster::kTileSize - 1) / raster::kTileSize;
+  tbb::parallel_for(tbb::blocked_range2d<int>(0, ty, 1, 0, tx, 1),
+                    [&](const tbb::blocked_range2d<int>& r) {
+                      for (int j = r.rows().begin(); j < r.rows().end(); ++j)
+                        for (int i = r.cols().begin(); i < r.cols().end(); ++i) tile(i, j);
+                    });
+}
+
+}  // namespace
+
+RenderResult render(const Scene& scene, const RenderOptions& options) {
+  auto frame = std::make_shared<VisibleFrame>();
+  frame->key = geometry_key(scene);
+  RenderResult result;
+  result.image = make_image(scene, options);
+  tbb::task_arena arena(resolve_threads(options.threads));
+  using clock = std::chrono::steady_clock;
+  auto ms = [](clock::time_point a, clock::time_point b) {
+    return std::chrono::duration<double, std::milli>(b - a).count();
+  };
+  arena.execute([&] {
+    const auto t0 = clock::now();
+    run_vertex_stage(scene, *frame);
+    const auto t1 = clock::now();
+
+    std::vector<raster::DrawCall> draws;
+    for (size_t i = 0; i < scene.objects.size(); ++i)
+      draws.push_back({frame->ranges[i].first_triangle, frame->ranges[i].triangle_count,
+                       to_raster(scene.objects[i].cull)});
+    raster::RasterInput in;
+    in.width = scene.image.width;
+    in.height = scene.image.height;
+    in.samples = scene.image.samples;
+    in.clip = frame->clip;
+    in.indices = frame->indices;
+    in.draws = draws;
+    raster::FrameSetupPtr setup = raster::setup(in);
+    frame->visibility = raster::make_visibility(in.width, in.height, in.samples);
+    const auto t2 = clock::now();
+
+    ShadingState state;
+    prepare_shading(scene, options, *frame, state);
+    const auto t3 = clock::now();
+
+    // One task per tile: rasterize its bin, then shade it while it is still in cache.
+    const int ts = raster::kTileSize;
+    std::atomic<size_t> shaded{0}, covered{0};
+    for_each_tile(in.width, in.height, [&](int tx, int ty) {
+      raster::rasterize_tile(*setup, tx, ty, frame->visibility);
+      const RegionCounts c =
+          shade_region(state, *frame, tx * ts, ty * ts, std::min(in.width, (tx + 1) * ts),
+                       std::min(in.height, (ty + 1) * ts), result.image);
+      shaded += c.shaded;
+      covered += c.covered;
+    });
+    result.stats.triangles = frame->triangle_object.size();
+    result.stats.triangles_rasterized = raster::setup_triangle_count(*setup);
+    result.stats.shaded = shaded;
+    result.stats.covered_samples = covered;
+    const auto t4 = clock::now();
+    result.stats.vertex_ms = ms(t0, t1);
+    result.stats.setup_ms = ms(t1, t2);
+    result.stats.lighting_ms = ms(t2, t3);
+    result.stats.tiles_ms = ms(t3, t4);
+  });
+  result.visible = std::move(frame);
+  return result;
+}
+
+bool can_reshade(const VisibleFrame& visible, const Scene& b, std::string* why) {
+  auto fail = [&](std::string reason) {
+    if (why) *why = std::move(reason);
+    return false;
+  };
+  const GeometryKey& a = visible.key;
+  if (!same_camera(a.camera, b.camera)) return fail("the camera changed");
+  if (a.width != b.image.width || a.height != b.image.height)
+    return fail("the image size changed");
+  if (a.samples != b.image.samples) return fail("the samples per pixel changed");
+  if (a.objects.size() != b.objects.size()) return fail("the number of objects changed");
+  for (size_t i = 0; i < b.objects.size(); ++i) {
+    const auto& o = a.objects[i];
+    const Object& n = b.objects[i];
+    if (!same_mesh(*o.mesh, *n.mesh) || o.model != n.model || o.cull != n.cull ||
+        o.normals != n.normals)
+      return fail(fmt::format("the geometry of object \"{}\" changed", n.name));
+  }
+  return true;
+}
+
+FloatImage reshade(const VisibleFrame& visible, const Scene& scene, const RenderOptions& options) {
+  std::string why;
+  if (!can_reshade(visible, scene, &why))
+    throw Error("cannot re-shade from stored visibility: " + why);
+  FloatImage image = make_image(scene, options);
+  tbb::task_arena arena(resolve_threads(options.threads));
+  arena.execute([&] {
+    ShadingState state;
+    prepare_shading(scene, options, visible, state);
+    const int ts = raster::kTileSize;
+    for_each_tile(image.width, image.height, [&](int tx, int ty) {
+      shade_region(state, visible, tx * ts, ty * ts, std::min(image.width, (tx + 1) * ts),
+                   std::min(image.height, (ty + 1) * ts), image);
+    });
+  });
+  return image;
+}
+
+}  // namespace glint::render

@@ -1,0 +1,103 @@
+#include "render/vertex_stage.h"
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include <limits>
+
+#include "glint/core/error.h"
+#include "glint/render/camera.h"
+
+namespace glint::render {
+namespace {
+
+// Vertices per task: large enough to amortise scheduling, small enough to balance 2-16 cores.
+constexpr size_t kVertexGrain = 4096;
+
+vec3 apply_policy(vec3 n, NormalsPolicy policy, float rescale) {
+  switch (policy) {
+    case NormalsPolicy::normalize: {
+      const float len2 = glm::dot(n, n);
+      return len2 > 0.0f ? n / std::sqrt(len2) : n;
+    }
+    case NormalsPolicy::rescale:
+      return n * rescale;
+    case NormalsPolicy::none:
+      return n;
+  }
+  return n;
+}
+
+}  // namespace
+
+float rescale_normal_factor(const mat4& model_view) {
+  // Mesa: f = m[2]^2 + m[6]^2 + m[10]^2 of the inverse model-view (its third row), and the
+  // normal is scaled by 1/sqrt(f): exact for uniform scale, as GL_RESCALE_NORMAL specifies.
+  const mat3 inv = glm::inverse(mat3(model_view));
+  const float f = inv[0][2] * inv[0][2] + inv[1][2] * inv[1][2] + inv[2][2] * inv[2][2];
+  return f > 0.0f ? 1.0f / std::sqrt(f) : 1.0f;
+}
+
+void run_vertex_stage(const Scene& scene, VisibleFrame& frame) {
+  frame.view = view_matrix(scene.camera);
+  frame.projection = projection_matrix(scene.camera, scene.image.width, scene.image.height);
+
+  size_t vertices = 0, triangles = 0;
+  frame.ranges.clear();
+  for (const Object& o : scene.objects) {
+    ObjectRange r;
+    r.first_vertex = uint32_t(vertices);
+    r.vertex_count = uint32_t(o.mesh->vertex_count());
+    r.first_triangle = uint32_t(triangles);
+    r.triangle_count = uint32_t(o.mesh->triangle_count());
+    vertices += o.mesh->vertex_count();
+    triangles += o.mesh->triangle_count();
+    // Triangle ids share 32 bits with the facing flag; vertex ids must fit 32 bits.
+    if (triangles > raster::kTriangleIdMask || vertices > std::numeric_limits<uint32_t>::max())
+      throw Error("scene too large: more than 2^31 triangles in one frame");
+    frame.ranges.push_back(r);
+  }
+  frame.clip.resize(vertices);
+  frame.eye_position.resize(vertices);
+  frame.eye_normal.resize(vertices);
+  frame.eye_face_normal.resize(triangles);
+  frame.indices.resize(triangles * 3);
+  frame.triangle_object.resize(triangles);
+
+  tbb::parallel_for(size_t(0), scene.objects.size(), [&](size_t oi) {
+    const Object& o = scene.objects[oi];
+    const geom::Mesh& mesh = *o.mesh;
+    const ObjectRange& r = frame.ranges[oi];
+    // The model-view and MVP are formed in float exactly as GL does (V·M, then P·(V·M)).
+    const mat4 mv = frame.view * o.model;
+    const mat4 mvp = frame.projection * mv;
+    const mat3 normal_matrix = glm::transpose(glm::inverse(mat3(mv)));
+    const float rescale = rescale_normal_factor(mv);
+
+    tbb::parallel_for(tbb::blocked_range<size_t>(0, mesh.vertex_count(), kVertexGrain),
+                      [&](const tbb::blocked_range<size_t>& br) {
+                        for (size_t v = br.begin(); v < br.end(); ++v) {
+                          const vec4 p(mesh.positions[v], 1.0f);
+                          const size_t g = r.first_vertex + v;
+                          frame.clip[g] = mvp * p;
+                          frame.eye_position[g] = vec3(mv * p);
+                          frame.eye_normal[g] =
+                              apply_policy(normal_matrix * mesh.normals[v], o.normals, rescale);
+                        }
+                      });
+    tbb::parallel_for(
+        tbb::blocked_range<size_t>(0, mesh.triangle_count(), kVertexGrain),
+        [&](const tbb::blocked_range<size_t>& br) {
+          for (size_t t = br.begin(); t < br.end(); ++t) {
+            const size_t g = r.first_triangle + t;
+            for (int k = 0; k < 3; ++k)
+              frame.indices[3 * g + k] = r.first_vertex + mesh.indices[3 * t + k];
+            frame.triangle_object[g] = uint32_t(oi);
+            frame.eye_face_normal[g] =
+                apply_policy(normal_matrix * mesh.face_normals[t], o.normals, rescale);
+          }
+        });
+  });
+}
+
+}  // namespace glint::render

@@ -1,0 +1,51 @@
+// The state kept between visible-surface determination and shading: transformed geometry,
+// the triangle setup and the visibility buffer. Internal to render/.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "glint/raster/raster.h"
+#include "glint/raster/visibility.h"
+#include "glint/render/render.h"
+
+namespace glint::render {
+
+// Where one object's vertices and triangles live in the frame-wide arrays.
+struct ObjectRange {
+  uint32_t first_vertex = 0;
+  uint32_t vertex_count = 0;
+  uint32_t first_triangle = 0;
+  uint32_t triangle_count = 0;
+};
+
+// What must be equal between two scenes for visibility to be reusable.
+struct GeometryKey {
+  struct ObjectKey {
+    std::shared_ptr<const geom::Mesh> mesh;  // kept alive for the comparison
+    mat4 model;
+    CullMode cull;
+    NormalsPolicy normals;
+  };
+  Camera camera;
+  int width = 0, height = 0, samples = 1;
+  std::vector<ObjectKey> objects;
+};
+
+class VisibleFrame {
+ public:
+  GeometryKey key;
+  mat4 view{1.0f};
+  mat4 projection{1.0f};
+  std::vector<ObjectRange> ranges;     // one per scene object
+  std::vector<vec4> clip;              // per vertex
+  std::vector<vec3> eye_position;      // per vertex
+  std::vector<vec3> eye_normal;        // per vertex, after the normals policy
+  std::vector<vec3> eye_face_normal;   // per triangle, after the normals policy
+  std::vector<uint32_t> indices;       // frame-wide vertex indices, 3 per triangle
+  std::vector<uint32_t> triangle_object;  // per triangle: index into ranges / scene objects
+  raster::VisibilityBuffer visibility;
+};
+
+}  // namespace glint::render

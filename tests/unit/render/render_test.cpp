@@ -1,0 +1,214 @@
+// The render driver: determinism across thread counts, re-shading from stored visibility,
+// the vertex stage's normal transforms, and perspective-correct barycentrics.
+#include <gtest/gtest.h>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include <cmath>
+
+#include "glint/core/diagnostic.h"
+#include "glint/core/error.h"
+#include "glint/core/source_manager.h"
+#include "glint/geom/primitives.h"
+#include "glint/render/camera.h"
+#include "glint/render/render.h"
+#include "glint/scene/load.h"
+#include "render/shading_models.h"
+#include "render/vertex_stage.h"
+
+namespace glint::render {
+namespace {
+
+Scene scene_from(const std::string& text) {
+  SourceManager sources;
+  Diagnostics diags;
+  auto s = scene::load_scene_text("test.glint", text, {}, sources, diags);
+  EXPECT_TRUE(s.has_value()) << format_diagnostics(diags, sources);
+  return s ? *s : Scene{};
+}
+
+const char* kBusyScene = R"(glint 1
+image  { size 203 157  samples SPP  background [0.1 0.2 0.3] }
+camera { position [0 1.5 5]  look_at [0 0.3 0]  fov 50deg }
+lighting { two_sided on }
+light key spot { position [2 4 3]  direction [-0.5 -1 -0.6]  cutoff 35deg  exponent 10  attenuation [1 0.1 0.02] }
+light fill directional { direction [1 -0.3 -0.4]  diffuse [0.2 0.2 0.4] }
+light bulb point { position [-2 1 2]  diffuse [0.5 0.3 0.2]  attenuation [0.5 0 0.3] }
+material a { diffuse [0.8 0.3 0.2]  specular [1 1 1]  shininess 30  back { diffuse [0.2 0.8 0.2] } }
+object s1 { icosphere 3  translate [-1.2 0.8 0]  material a  shading phong }
+object s2 { icosphere 2  translate [0 0.8 -1]  scale [1 0.6 1]  material a  shading gouraud }
+object s3 { icosphere 2  translate [1.3 0.8 0.5]  scale 0.7  material a  shading flat }
+object s4 { cube 2  translate [0.3 0.3 1.4]  rotate 30deg [0 1 0]  scale 0.3  material a  shading blinn_phong }
+object fl { plane 8  scale 4  rotate 8deg [1 0 0]  material a  shading flat_provoking }
+)";
+
+std::string busy(int spp) {
+  std::string s = kBusyScene;
+  s.replace(s.find("SPP"), 3, std::to_string(spp));
+  return s;
+}
+
+TEST(Render, IdenticalAtAnyThreadCount) {
+  for (int spp : {1, 4, 16}) {
+    const Scene s = scene_from(busy(spp));
+    RenderOptions one, two, eight;
+    one.threads = 1;
+    two.threads = 2;
+    eight.threads = 8;
+    const FloatImage a = render(s, one).image;
+    const FloatImage b = render(s, two).image;
+    const FloatImage c = render(s, eight).image;
+    ASSERT_EQ(a.pixels.size(), size_t(203 * 157 * 4));
+    EXPECT_TRUE(a.pixels == b.pixels) << spp << " spp";
+    EXPECT_TRUE(a.pixels == c.pixels) << spp << " spp";
+  }
+}
+
+TEST(Render, BackgroundIsExactAndOpaque) {
+  const Scene s = scene_from(busy(4));
+  const FloatImage img = render(s, {}).image;
+  const float* p = img.pixel(0, 0);  // top-left corner sees only the background
+  EXPECT_EQ(p[0], 0.1f);
+  EXPECT_EQ(p[1], 0.2f);
+  EXPECT_EQ(p[2], 0.3f);
+  EXPECT_EQ(p[3], 1.0f);
+}
+
+TEST(Render, ReshadeEqualsRenderBitForBit) {
+  const Scene s = scene_from(busy(4));
+  RenderResult first = render(s, {});
+  // Shading-only changes: material, light colour, spot exponent and cutoff, attenuation,
+  // shading model, light-model flags.
+  Scene changed = scene_from(busy(4));
+  changed.objects[0].front.diffuse = vec3(0.1f, 0.9f, 0.4f);
+  changed.objects[0].front.shininess = vec3(5.0f);
+  changed.objects[1].shading = ShadingModel::phong;
+  changed.objects[2].shading = ShadingModel::gouraud;
+  changed.lights[0].exponent = 2.0f;
+  changed.lights[0].cutoff_deg = 50.0f;
+  changed.lights[2].quadratic_attenuation = 1.0f;
+  changed.lights[1].diffuse = vec3(1.0f, 0.0f, 0.0f);
+  changed.light_model.local_viewer = true;
+  ASSERT_TRUE(can_reshade(*first.visible, changed));
+  const FloatImage re = reshade(*first.visible, changed, {});
+  const FloatImage full = render(changed, {}).image;
+  EXPECT_TRUE(re.pixels == full.pixels);
+  EXPECT_FALSE(re.pixels == first.image.pixels);
+}
+
+TEST(Render, ReshadeRefusesGeometryChanges) {
+  const Scene s = scene_from(busy(1));
+  RenderResult first = render(s, {});
+  Scene moved = s;
+  moved.camera.position.x += 0.01f;
+  std::string why;
+  EXPECT_FALSE(can_reshade(*first.visible, moved, &why));
+  EXPECT_EQ(why, "the camera changed");
+  EXPECT_THROW(reshade(*first.visible, moved, {}), Error);
+  Scene transformed = s;
+  transformed.objects[3].model = glm::translate(transformed.objects[3].model, vec3(0, 1, 0));
+  EXPECT_FALSE(can_reshade(*first.visible, transformed, &why));
+  EXPECT_EQ(why, "the geometry of object \"s4\" changed");
+  Scene culled = s;
+  culled.objects[0].cull = CullMode::back;
+  EXPECT_FALSE(can_reshade(*first.visible, culled, &why));
+  // A scene built again from the same text has new mesh objects with the same content.
+  EXPECT_TRUE(can_reshade(*first.visible, scene_from(busy(1))));
+}
+
+TEST(VertexStage, NonUniformScaleUsesTheInverseTranspose) {
+  // An ellipsoid x²/4 + y² + z² = 1 (sphere scaled [2 1 1]): the normal at the surface point
+  // (2cosθ, sinθ, 0) is proportional to (cosθ/2, sinθ, 0).
+  Scene s;
+  s.camera.position = vec3(0, 0, 10);
+  Object o;
+  o.mesh = std::make_shared<geom::Mesh>(geom::icosphere(2, geom::SphereNormals::exact));
+  o.model = glm::scale(mat4(1.0f), vec3(2, 1, 1));
+  s.objects.push_back(o);
+  VisibleFrame f;
+  run_vertex_stage(s, f);
+  const mat3 view_rot(f.view);  // camera looks down -z from +z: a translation only
+  for (size_t v = 0; v < o.mesh->vertex_count(); ++v) {
+    const vec3 p = o.mesh->positions[v];
+    const vec3 expected = glm::normalize(view_rot * vec3(p.x / 2.0f, p.y, p.z));
+    EXPECT_NEAR(glm::length(f.eye_normal[v]), 1.0f, 1e-6f);
+    EXPECT_NEAR(glm::dot(f.eye_normal[v], expected), 1.0f, 1e-6f) << v;
+  }
+}
+
+TEST(VertexStage, NormalsPolicies) {
+  // Uniform scale 2: the inverse transpose shrinks normals to length 1/2. `rescale` restores
+  // unit length with one factor (GL_RESCALE_NORMAL), `none` leaves them as GL would.
+  EXPECT_FLOAT_EQ(rescale_normal_factor(glm::scale(mat4(1.0f), vec3(2.0f))), 2.0f);
+  for (NormalsPolicy policy : {NormalsPolicy::normalize, NormalsPolicy::rescale,
+                               NormalsPolicy::none}) {
+    Scene s;
+    Object o;
+    o.mesh = std::make_shared<geom::Mesh>(geom::plane(1));
+    o.model = glm::scale(mat4(1.0f), vec3(2.0f));
+    o.normals = policy;
+    s.objects.push_back(o);
+    VisibleFrame f;
+    run_vertex_stage(s, f);
+    const float expected = policy == NormalsPolicy::none ? 0.5f : 1.0f;
+    for (const vec3& n : f.eye_normal) EXPECT_NEAR(glm::length(n), expected, 1e-6f);
+  }
+}
+
+TEST(Barycentrics, PerspectiveCorrectCheckerboardOnATiltedPlane) {
+  // A plane tilted away from the camera, checkered in object space (8×8 squares over
+  // [-1,1]²). For every pixel centre, the checker square found through glint's barycentrics
+  // must equal the square hit by the exact view ray (ray-plane intersection in double),
+  // except where the exact hit lies within 1e-4 of a square border.
+  Scene s;
+  s.image.width = 160;
+  s.image.height = 120;
+  s.camera.position = vec3(0, 0.6f, 2.2f);
+  s.camera.look_at = vec3(0, 0, 0);
+  s.camera.fov_y_deg = 60;
+  Object o;
+  o.mesh = std::make_shared<geom::Mesh>(geom::plane(1));
+  o.model = glm::rotate(mat4(1.0f), glm::radians(35.0f), vec3(1, 0, 0));
+  s.objects.push_back(o);
+  VisibleFrame f;
+  run_vertex_stage(s, f);
+  const glm::dmat4 inv_vp = glm::inverse(glm::dmat4(f.projection) * glm::dmat4(f.view));
+  const glm::dmat4 inv_model = glm::inverse(glm::dmat4(o.model));
+  auto square = [](double u, double v) {
+    return (int(std::floor((u + 1) * 4)) + int(std::floor((v + 1) * 4))) & 1;
+  };
+  int compared = 0, mismatches = 0;
+  for (int y = 0; y < s.image.height; ++y)
+    for (int x = 0; x < s.image.width; ++x) {
+      const vec2 pos(float(x) + 0.5f, float(y) + 0.5f);
+      const double xn = 2.0 * pos.x / s.image.width - 1, yn = 1 - 2.0 * pos.y / s.image.height;
+      // Exact: the ray through the pixel centre, in object space, hits y = 0 at t.
+      glm::dvec4 a = inv_model * inv_vp * glm::dvec4(xn, yn, -1, 1);
+      glm::dvec4 b = inv_model * inv_vp * glm::dvec4(xn, yn, 1, 1);
+      const glm::dvec3 p0 = glm::dvec3(a) / a.w, p1 = glm::dvec3(b) / b.w;
+      const double t = -p0.y / (p1.y - p0.y);
+      const glm::dvec3 hit = p0 + t * (p1 - p0);
+      if (std::abs(hit.x) >= 1 || std::abs(hit.z) >= 1) continue;
+      const double bu = (hit.x + 1) * 4, bv = (hit.z + 1) * 4;
+      if (std::abs(bu - std::round(bu)) < 1e-4 || std::abs(bv - std::round(bv)) < 1e-4) continue;
+      // glint: which of the plane's two triangles contains the point, then interpolate.
+      for (uint32_t tri = 0; tri < 2; ++tri) {
+        const glm::dvec3 w = barycentrics(f, tri, pos, float(s.image.width),
+                                          float(s.image.height));
+        if (w.x < -1e-9 || w.y < -1e-9 || w.z < -1e-9) continue;
+        const uint32_t* idx = &f.indices[3 * tri];
+        glm::dvec3 q(0.0);
+        for (int k = 0; k < 3; ++k) q += w[k] * glm::dvec3(o.mesh->positions[idx[k]]);
+        EXPECT_NEAR(q.x, hit.x, 1e-5);
+        EXPECT_NEAR(q.z, hit.z, 1e-5);
+        mismatches += square(q.x, q.z) != square(hit.x, hit.z);
+        ++compared;
+        break;
+      }
+    }
+  EXPECT_GT(compared, 5000);
+  EXPECT_EQ(mismatches, 0);
+}
+
+}  // namespace
+}  // namespace glint::render
