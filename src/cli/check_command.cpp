@@ -1,0 +1,23 @@
+#include <cstdio>
+
+#include "cli/commands.h"
+#include "cli/scene_loading.h"
+
+namespace glint::cli {
+
+int run_check(const CheckArgs& args) {
+  std::vector<scene::ParamOverride> overrides;
+  if (!parse_sets(args.sets, overrides)) return kExitScene;
+  int bad = 0;
+  for (const std::string& path : args.scenes) {
+    SourceManager sources;
+    if (load_and_report(path, overrides, sources)) {
+      if (args.verbosity != Verbosity::quiet) std::printf("%s: ok\n", path.c_str());
+    } else {
+      ++bad;
+    }
+  }
+  return bad == 0 ? kExitOk : kExitScene;
+}
+
+}  // namespace glint::cli
