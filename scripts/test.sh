@@ -1,0 +1,24 @@
+#!/usr/bin/env bash
+# Quick start, command 2 (and what CI runs): install dependencies, check formatting, build
+# and run the whole test suite twice: a Release build, then an AddressSanitizer +
+# UndefinedBehaviorSanitizer build. The build includes glref, the OpenGL reference renderer,
+# when ../shared is present, so the conformance tests run instead of reporting "skipped".
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/install-deps.sh
+jobs=$(nproc)
+
+echo "== clang-format"
+files=$(git ls-files '*.cpp' '*.h' 2>/dev/null || find src include tests bench -name '*.cpp' -o -name '*.h')
+clang-format --dry-run -Werror $files
+
+echo "== Release build and tests"
+cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
+cmake --build build -j"$jobs"
+ctest --test-dir build --output-on-failure -j"$jobs"
+
+echo "== ASan + UBSan build and tests"
+cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DGLINT_SANITIZE=ON >/dev/null
+cmake --build build-asan -j"$jobs"
+ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
+  ctest --test-dir build-asan --output-on-failure -j"$jobs" -LE 'slow|conformance'

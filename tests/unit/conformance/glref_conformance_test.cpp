@@ -1,0 +1,165 @@
+// Conformance against glref, the independent OpenGL renderer (Mesa llvmpipe) in
+// ../shared/tools/glref: every glref scene and glint's own scenes in tests/conformance/ are
+// rendered by both at 1 sample per pixel and compared as 8-bit values (OIIO's quantisation
+// rule on the linear float output, no view transform, as glref writes its PNG).
+// Requirement: within 1/255 on at least 99.9% of pixels, and within 2/255 everywhere except
+// silhouette pixels (a pixel whose 3×3 neighbourhood sees more than one object or the
+// background, found from a glint render with one flat colour per object).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "glint/core/diagnostic.h"
+#include "glint/core/source_manager.h"
+#include "glint/io/image_writer.h"
+#include "glint/render/render.h"
+#include "glint/scene/load.h"
+
+namespace fs = std::filesystem;
+
+namespace glint {
+namespace {
+
+struct Case {
+  const char* name;     // tests/conformance/glint/<name>.glint
+  const char* json;     // the glref scene
+  const char* shading;  // glref --shading override, or nullptr
+};
+
+const std::string kGlrefScenes = std::string(GLINT_SHARED_DIR) + "/tools/glref/scenes/";
+const std::string kOwnScenes = std::string(GLINT_SOURCE_DIR) + "/tests/conformance/";
+
+std::vector<Case> cases() {
+  return {
+      {"basic", "basic.json", nullptr},
+      {"basic_flat", "basic.json", "flat"},
+      {"basic_phong", "basic.json", "phong"},
+      {"basic_phong-r", "basic.json", "phong-r"},
+      {"spot", "spot.json", nullptr},
+      {"spot_flat", "spot.json", "flat"},
+      {"spot_phong", "spot.json", "phong"},
+      {"spot_phong-r", "spot.json", "phong-r"},
+      {"lights8", "lights8.json", nullptr},
+      {"bench", "bench.json", nullptr},
+      {"bench_flat", "bench_flat.json", nullptr},
+      {"bench_phong", "bench_phong.json", nullptr},
+      {"two_sided", "two_sided.json", nullptr},
+      {"nonuniform_scale", "nonuniform_scale.json", nullptr},
+      {"attenuation", "attenuation.json", nullptr},
+      {"many_lights", "many_lights.json", nullptr},
+      {"hdr_flat", "hdr_flat.json", nullptr},
+  };
+}
+
+int quantize(float x) {
+  if (x != x) return 0;
+  const int v = int(std::roundf(x * 255.0f));
+  return v < 0 ? 0 : v > 255 ? 255 : v;
+}
+
+Scene load(const std::string& path) {
+  SourceManager sources;
+  Diagnostics diags;
+  auto s = scene::load_scene(path, {}, sources, diags);
+  if (!s) ADD_FAILURE() << format_diagnostics(diags, sources);
+  return s ? *s : Scene{};
+}
+
+// Object index + 1 per pixel (0 = background), from a render with one emission colour each.
+std::vector<int> object_ids(Scene s) {
+  s.lights.clear();
+  s.light_model.ambient = vec3(0.0f);
+  s.light_model.clamp = false;
+  s.image.background = vec3(0.0f);
+  for (size_t i = 0; i < s.objects.size(); ++i) {
+    Material m;
+    m.ambient = m.diffuse = m.specular = vec3(0.0f);
+    m.emission = vec3(float(i + 1), 0.0f, 0.0f);
+    s.objects[i].front = m;
+    s.objects[i].back.reset();
+    s.objects[i].shading = ShadingModel::flat;
+  }
+  const FloatImage img = render::render(s, {}).image;
+  std::vector<int> ids(size_t(img.width) * size_t(img.height));
+  for (int y = 0; y < img.height; ++y)
+    for (int x = 0; x < img.width; ++x)
+      ids[size_t(y) * size_t(img.width) + size_t(x)] = int(std::lround(img.pixel(x, y)[0]));
+  return ids;
+}
+
+class GlrefConformance : public ::testing::TestWithParam<Case> {};
+
+TEST_P(GlrefConformance, MatchesOpenGL) {
+  const Case& c = GetParam();
+  const std::string glref = GLINT_GLREF_EXE;
+  if (glref.empty() || !fs::exists(glref)) GTEST_SKIP() << "glref not built: skipped";
+  std::string json = kOwnScenes + c.json;
+  if (!fs::exists(json)) json = kGlrefScenes + c.json;
+  if (!fs::exists(json)) GTEST_SKIP() << json << " missing: skipped";
+
+  const fs::path dir = fs::path(GLINT_BINARY_DIR) / "conformance";
+  fs::create_directories(dir);
+  const std::string prefix = (dir / c.name).string();
+  std::string cmd = "LP_NUM_THREADS=2 '" + glref + "' '" + json + "' -o '" + prefix + "'";
+  if (c.shading) cmd += std::string(" --shading ") + c.shading;
+  cmd += " > '" + prefix + ".log' 2>&1";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  const FloatImage ref = io::read_image(prefix + ".exr");
+
+  const Scene scene = load(kOwnScenes + "glint/" + c.name + ".glint");
+  ASSERT_FALSE(scene.objects.empty());
+  const FloatImage img = render::render(scene, {}).image;
+  ASSERT_EQ(img.width, ref.width);
+  ASSERT_EQ(img.height, ref.height);
+  const std::vector<int> ids = object_ids(scene);
+
+  const int w = img.width, h = img.height;
+  auto silhouette = [&](int x, int y) {
+    const int id = ids[size_t(y) * size_t(w) + size_t(x)];
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx) {
+        const int xx = std::clamp(x + dx, 0, w - 1), yy = std::clamp(y + dy, 0, h - 1);
+        if (ids[size_t(yy) * size_t(w) + size_t(xx)] != id) return true;
+      }
+    return false;
+  };
+  size_t within1 = 0, within2_interior = 0, interior = 0, worst_interior = 0;
+  int worst = 0;
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      int d = 0;
+      for (int k = 0; k < 3; ++k)
+        d = std::max(d, std::abs(quantize(img.pixel(x, y)[k]) - quantize(ref.pixel(x, y)[k])));
+      worst = std::max(worst, d);
+      within1 += d <= 1;
+      if (!silhouette(x, y)) {
+        ++interior;
+        within2_interior += d <= 2;
+        worst_interior = std::max(worst_interior, size_t(d));
+      }
+    }
+  const double total = double(w) * double(h);
+  const double pct1 = 100.0 * double(within1) / total;
+  std::printf("[conformance] %-18s within 1/255: %8.4f%% of %zu px; non-silhouette within "
+              "2/255: %zu of %zu; max diff %d (non-silhouette %zu)\n",
+              c.name, pct1, size_t(total), within2_interior, interior, worst, worst_interior);
+  RecordProperty("within1_percent", std::to_string(pct1));
+  EXPECT_GE(pct1, 99.9);
+  EXPECT_EQ(within2_interior, interior);
+}
+
+INSTANTIATE_TEST_SUITE_P(Scenes, GlrefConformance, ::testing::ValuesIn(cases()),
+                         [](const auto& param_info) {
+                           std::string n = param_info.param.name;
+                           for (char& ch : n)
+                             if (ch == '-') ch = '_';
+                           return n;
+                         });
+
+}  // namespace
+}  // namespace glint
