@@ -831,7 +831,8 @@ class Builder {
       if (!axis_v) return;
       auto axis = nonzero_direction(*axis_v, "rotate");
       if (a && axis) {
-        model = glm::rotate(model, float(glm::radians(*a)), glm::normalize(*axis));
+        // Radians in float, as glRotatef (and glref) compute them.
+        model = glm::rotate(model, glm::radians(float(*a)), glm::normalize(*axis));
       }
     } else if (e.key == "scale") {
       auto s = vector3(*v, "scale", true, "[SX SY SZ]");
