@@ -81,21 +81,35 @@ Points sample_points(const mat4& view, int count, bool scattered) {
   return s;
 }
 
+mat4 bench_view() {
+  const float distance = (3 * 2.3f + 1.2f) / std::tan(glm::radians(22.5f));
+  return glm::lookAt(vec3(0, 0, distance), vec3(0), vec3(0, 1, 0));
+}
+
+// The bench's lights and material, eye space.
+struct Setup {
+  std::vector<EyeLight> lights;
+  LightingInputs in;
+  SurfaceMaterial m;
+  Setup(const mat4& view, bool local_viewer, vec3 shininess) {
+    for (const Light& l : bench_lights()) lights.push_back(to_eye(l, view));
+    in.scene_ambient = vec3(0.1f);
+    in.local_viewer = local_viewer;
+    in.lights = lights;
+    m.ambient = {0.2f, 0.1f, 0.05f};
+    m.diffuse = {0.7f, 0.35f, 0.2f};
+    m.specular = vec3(0.4f);
+    m.shininess = shininess;
+  }
+};
+
 void run(benchmark::State& state, SpecularModel model, bool local_viewer, vec3 shininess,
          bool scattered = false) {
-  const float distance = (3 * 2.3f + 1.2f) / std::tan(glm::radians(22.5f));
-  const mat4 view = glm::lookAt(vec3(0, 0, distance), vec3(0), vec3(0, 1, 0));
-  std::vector<EyeLight> lights;
-  for (const Light& l : bench_lights()) lights.push_back(to_eye(l, view));
-  LightingInputs in;
-  in.scene_ambient = vec3(0.1f);
-  in.local_viewer = local_viewer;
-  in.lights = lights;
-  SurfaceMaterial m;
-  m.ambient = {0.2f, 0.1f, 0.05f};
-  m.diffuse = {0.7f, 0.35f, 0.2f};
-  m.specular = vec3(0.4f);
-  m.shininess = shininess;
+  const mat4 view = bench_view();
+  const Setup setup(view, local_viewer, shininess);
+  const LightingInputs& in = setup.in;
+  const SurfaceMaterial& m = setup.m;
+  const auto& lights = setup.lights;
   const Points pts = sample_points(view, 4096, scattered);
   size_t i = 0;
   for (auto _ : state) {
@@ -125,6 +139,109 @@ BENCHMARK(BM_LightPoint8_BlinnScattered);
 BENCHMARK(BM_LightPoint8_Reflection);
 BENCHMARK(BM_LightPoint8_BlinnLocalViewer);
 BENCHMARK(BM_LightPoint8_BlinnPerChannelShininess);
+
+// light_point in a loop vs light_batch, over the same batch of state.range(0) points (raster
+// order, the 8 lights, blinn, infinite viewer). Reported per point: per_point.
+struct Batch {
+  std::vector<vec3> p, n;
+  std::vector<float> px, py, pz, nx, ny, nz, r, g, b;
+  explicit Batch(size_t count) {
+    const Points pts = sample_points(bench_view(), int(count), false);
+    p = pts.p;
+    n = pts.n;
+    for (size_t i = 0; i < count; ++i) {
+      px.push_back(p[i].x);
+      py.push_back(p[i].y);
+      pz.push_back(p[i].z);
+      nx.push_back(n[i].x);
+      ny.push_back(n[i].y);
+      nz.push_back(n[i].z);
+    }
+    r.resize(count);
+    g.resize(count);
+    b.resize(count);
+  }
+  PointBatch view() const {
+    return {px.data(), py.data(), pz.data(), nx.data(), ny.data(), nz.data(), px.size()};
+  }
+};
+
+void per_point(benchmark::State& state, size_t count) {
+  state.SetItemsProcessed(state.iterations() * int64_t(count));
+  // Seconds per point, printed with an SI prefix (e.g. 18.8n = 18.8 ns).
+  state.counters["per_point"] = benchmark::Counter(
+      double(count), benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+
+void run_scalar_batch(benchmark::State& state, vec3 shininess) {
+  const size_t count = size_t(state.range(0));
+  const Setup setup(bench_view(), false, shininess);
+  Batch batch(count);
+  for (auto _ : state) {
+    for (size_t i = 0; i < count; ++i) {
+      const vec3 c = light_point(setup.in, setup.m, batch.p[i], batch.n[i], SpecularModel::blinn);
+      batch.r[i] = c.x;
+      batch.g[i] = c.y;
+      batch.b[i] = c.z;
+    }
+    benchmark::DoNotOptimize(batch.r.data());
+    benchmark::ClobberMemory();
+  }
+  per_point(state, count);
+}
+
+// `baseline`: the SSE2 code even where the CPU has AVX2.
+void run_light_batch(benchmark::State& state, vec3 shininess, bool baseline = false) {
+  const size_t count = size_t(state.range(0));
+  const Setup setup(bench_view(), false, shininess);
+  Batch batch(count);
+  for (auto _ : state) {
+    if (baseline)
+      batch_detail::light_batch_path(false, setup.in, setup.m, batch.view(), SpecularModel::blinn,
+                                     batch.r.data(), batch.g.data(), batch.b.data());
+    else
+      light_batch(setup.in, setup.m, batch.view(), SpecularModel::blinn, batch.r.data(),
+                  batch.g.data(), batch.b.data());
+    benchmark::DoNotOptimize(batch.r.data());
+    benchmark::ClobberMemory();
+  }
+  per_point(state, count);
+}
+
+// Shininess 32 and the bench's spot exponents are whole numbers (light_batch's repeated
+// squaring); 32.5 sends the specular pow through the log2/exp2 polynomials.
+void BM_Scalar8_Blinn(benchmark::State& s) {
+  run_scalar_batch(s, vec3(32));
+}
+void BM_Batch8_Blinn(benchmark::State& s) {
+  run_light_batch(s, vec3(32));
+}
+void BM_Batch8_BlinnBaselineSse2(benchmark::State& s) {
+  run_light_batch(s, vec3(32), true);
+}
+void BM_Scalar8_BlinnFractionalShininess(benchmark::State& s) {
+  run_scalar_batch(s, vec3(32.5f));
+}
+void BM_Batch8_BlinnFractionalShininess(benchmark::State& s) {
+  run_light_batch(s, vec3(32.5f));
+}
+void BM_Batch8_BlinnFractionalShininessBaselineSse2(benchmark::State& s) {
+  run_light_batch(s, vec3(32.5f), true);
+}
+void BM_Scalar8_BlinnPerChannelShininess(benchmark::State& s) {
+  run_scalar_batch(s, vec3(8, 16, 24));
+}
+void BM_Batch8_BlinnPerChannelShininess(benchmark::State& s) {
+  run_light_batch(s, vec3(8, 16, 24));
+}
+BENCHMARK(BM_Scalar8_Blinn)->Arg(256)->Arg(4096);
+BENCHMARK(BM_Batch8_Blinn)->Arg(256)->Arg(4096);
+BENCHMARK(BM_Batch8_BlinnBaselineSse2)->Arg(256)->Arg(4096);
+BENCHMARK(BM_Scalar8_BlinnFractionalShininess)->Arg(256)->Arg(4096);
+BENCHMARK(BM_Batch8_BlinnFractionalShininess)->Arg(256)->Arg(4096);
+BENCHMARK(BM_Batch8_BlinnFractionalShininessBaselineSse2)->Arg(256)->Arg(4096);
+BENCHMARK(BM_Scalar8_BlinnPerChannelShininess)->Arg(256)->Arg(4096);
+BENCHMARK(BM_Batch8_BlinnPerChannelShininess)->Arg(256)->Arg(4096);
 
 }  // namespace
 

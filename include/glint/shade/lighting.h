@@ -84,4 +84,44 @@ struct LightTerms {
 LightTerms light_terms(const LightingInputs& in, const SurfaceMaterial& m, vec3 p, vec3 n,
                        SpecularModel model, int focus);
 
+// Batched lighting (src/shade/lighting_batch.cpp): light_point over many points at once, for
+// per-pixel shading. light_point stays the reference; the batch evaluates the same float
+// operations in the same order, so it differs from it only through its own pow (see
+// batch_detail::pow_poly), within 1e-6 relative.
+
+// Structure-of-arrays points for batched lighting (eye space): point i is
+// (px[i], py[i], pz[i]) with normal (nx[i], ny[i], nz[i]).
+struct PointBatch {
+  const float* px;
+  const float* py;
+  const float* pz;
+  const float* nx;
+  const float* ny;
+  const float* nz;
+  size_t count;
+};
+
+// out_r/g/b[i] = light_point(in, m, p_i, n_i, model) for every i < pts.count, unclamped.
+// Allocation-free; any count, 0 included. The outputs may be input arrays themselves (in
+// place, same index) but must not otherwise overlap them. Uses AVX2 where the CPU has it,
+// with results bit-identical to the baseline SSE2 path.
+void light_batch(const LightingInputs& in, const SurfaceMaterial& m, const PointBatch& pts,
+                 SpecularModel model, float* out_r, float* out_g, float* out_b);
+
+// Internals of light_batch, exposed for its tests and benchmarks.
+namespace batch_detail {
+// out[i] = x[i]^e for x[i] >= 0 (finite), e >= 0, by the log2/exp2 polynomials light_batch
+// uses for exponents that are not small whole numbers; x^0 = 1, 0^e = 0 for e > 0.
+void pow_poly(const float* x, float e, float* out, size_t count);
+// The same by repeated squaring in double, for whole e in [1, kPowIntMax].
+inline constexpr float kPowIntMax = 128.0f;
+void pow_int(const float* x, float e, float* out, size_t count);
+// light_batch forced onto one path: `avx2` false = the baseline SSE2 code, true = the AVX2
+// code (only where cpu_has_avx2()).
+void light_batch_path(bool avx2, const LightingInputs& in, const SurfaceMaterial& m,
+                      const PointBatch& pts, SpecularModel model, float* out_r, float* out_g,
+                      float* out_b);
+bool cpu_has_avx2();
+}  // namespace batch_detail
+
 }  // namespace glint::shade
