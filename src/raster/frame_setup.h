@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "glint/raster/raster.h"
-#include "raster/huge_buffer.h"
+#include "glint/core/huge_pages.h"
 
 namespace glint::raster {
 
@@ -121,6 +121,14 @@ inline BlockCover classify_block(const Edges& e, const BlockBounds& bb, int px, 
   return full ? BlockCover::full : BlockCover::partial;
 }
 
+// A vertex after projection: snapped buffer-space position and window depth (16 bytes).
+// x, y and z are meaningful only when no clip bit (kClipAll) is set in `outcode`.
+struct WinVertex {
+  int32_t x, y;
+  float z;
+  uint32_t outcode;
+};
+
 // Triangles binned to one tile, in submission order.
 class FrameSetup {
  public:
@@ -131,6 +139,7 @@ class FrameSetup {
   // slice of `records` (one slot per input triangle), or `spill[c]` when clipping into fans
   // makes it outgrow that slice.
   HugeBuffer<TriSetup> records;
+  HugeBuffer<WinVertex> vertices;  // setup's scratch: window positions and outcodes
   std::vector<std::vector<TriSetup>> spill;
   std::vector<std::span<const TriSetup>> chunks;
   // Bin of tile t: bins[tile_start[t] .. tile_start[t + 1]).

@@ -49,13 +49,6 @@ constexpr uint32_t kOutFrustum = 0x3fu << 8;
 
 constexpr float kGuardBand = float(kGuardBandNdc);
 
-// A vertex after projection: snapped buffer-space position and window depth (16 bytes).
-// x, y and z are meaningful only when no clip bit (kClipAll) is set in `outcode`.
-struct WinVertex {
-  int32_t x, y;
-  float z;
-  uint32_t outcode;
-};
 
 int32_t round_to_int(float v) {
 #if defined(__SSE__) || defined(_M_X64)
@@ -219,7 +212,7 @@ SampleGrid make_grid(int samples) {
 
 }  // namespace
 
-FrameSetupPtr setup(const RasterInput& in) {
+FrameSetupPtr setup(const RasterInput& in, FrameSetupPtr reuse) {
   if (in.width < 1 || in.height < 1 || in.width > kMaxFramebufferDim ||
       in.height > kMaxFramebufferDim) {
     throw Error("raster: framebuffer " + std::to_string(in.width) + "x" +
@@ -228,7 +221,7 @@ FrameSetupPtr setup(const RasterInput& in) {
   if (!is_supported_sample_count(in.samples)) {
     throw Error("raster: unsupported sample count " + std::to_string(in.samples));
   }
-  FrameSetupPtr fp(new FrameSetup);
+  FrameSetupPtr fp = reuse ? std::move(reuse) : FrameSetupPtr(new FrameSetup);
   FrameSetup& s = *fp;
   s.width = in.width;
   s.height = in.height;
@@ -240,7 +233,8 @@ FrameSetupPtr setup(const RasterInput& in) {
   const SetupContext ctx{s, float(in.width), float(in.height), int32_t(in.height) * kSubpixelScale};
 
   // Vertex pass: outcodes for every vertex, window positions for those needing no clipping.
-  HugeBuffer<WinVertex> verts(in.clip.size());
+  HugeBuffer<WinVertex>& verts = s.vertices;
+  verts.resize(in.clip.size());
   tbb::parallel_for(tbb::blocked_range<size_t>(0, in.clip.size(), 8192),
                     [&](const tbb::blocked_range<size_t>& r) {
                       for (size_t i = r.begin(); i != r.end(); ++i) {
@@ -269,8 +263,9 @@ FrameSetupPtr setup(const RasterInput& in) {
   chunk_size =
       std::max(chunk_size, (total * tiles + kMaxChunkTileCounters - 1) / kMaxChunkTileCounters);
   const size_t chunk_count = (total + chunk_size - 1) / chunk_size;
-  s.records = HugeBuffer<TriSetup>(total);
+  s.records.resize(total);
   s.spill.resize(chunk_count);
+  for (auto& sp : s.spill) sp.clear();  // a reused setup keeps last frame's vectors
   s.chunks.resize(chunk_count);
   // counts[c * tiles + t]: entries chunk c adds to tile t; later its first slot in `bins`.
   std::vector<uint32_t> counts(chunk_count * tiles, 0);
@@ -325,13 +320,14 @@ FrameSetupPtr setup(const RasterInput& in) {
     if (running > UINT32_MAX) throw Error("raster: more than 2^32 binned triangles in a frame");
   }
   s.tile_start[tiles] = uint32_t(running);
-  s.bins = HugeBuffer<const TriSetup*>(running);
+  s.bins.resize(running);
   tbb::parallel_for(size_t(0), chunk_count, [&](size_t c) {
     uint32_t* next = counts.data() + c * tiles;
     for (const TriSetup& t : s.chunks[c]) {
       for_each_tile(t, s, [&](size_t tile) { s.bins[next[tile]++] = &t; });
     }
   });
+  s.triangle_count = 0;
   for (const auto& ch : s.chunks) s.triangle_count += ch.size();
   return fp;
 }

@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "glint/core/huge_pages.h"
+
 namespace glint {
 
 struct FloatImage {
@@ -13,7 +15,9 @@ struct FloatImage {
   int height = 0;
   // e.g. {"R","G","B","A"}; debug layers use EXR layer names such as "diffuse.R".
   std::vector<std::string> channel_names;
-  std::vector<float> pixels;  // width * height * channel_names.size()
+  // width * height * channel_names.size(); frame-sized, so on huge pages (huge_pages.h), and
+  // resize() does not zero-fill.
+  FrameVector<float> pixels;
 
   int channels() const { return int(channel_names.size()); }
   float* pixel(int x, int y) {

@@ -62,7 +62,8 @@ using FrameSetupPtr = std::unique_ptr<FrameSetup, FrameSetupDeleter>;
 // tbb::task_arena); the result does not depend on the number of threads. Triangles and vertex
 // indices outside `indices` / `clip` are skipped. Throws glint::Error for a size outside
 // [1, kMaxFramebufferDim] or an unsupported sample count (the caller validates options first).
-FrameSetupPtr setup(const RasterInput& input);
+// `reuse`, a previous frame's setup, lends its buffers to this one (fewer fresh pages).
+FrameSetupPtr setup(const RasterInput& input, FrameSetupPtr reuse = nullptr);
 
 int tile_count_x(const FrameSetup& s);
 int tile_count_y(const FrameSetup& s);

@@ -6,7 +6,7 @@
 #include <cstddef>
 #include <cstdint>
 
-#include "glint/raster/huge_pages.h"
+#include "glint/core/huge_pages.h"
 
 namespace glint::raster {
 
