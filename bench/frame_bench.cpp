@@ -74,10 +74,17 @@ int main(int argc, char** argv) {
     const std::string a = argv[i];
     if (a == "--frames") frames = std::atoi(argv[i + 1]);
     if (a == "--process-runs") process_runs = std::atoi(argv[i + 1]);
-    if (a == "--models") only = "," + std::string(argv[i + 1]) + ",";
+    if (a == "--models") {
+      only = ",";
+      only += argv[i + 1];
+      only += ',';
+    }
   }
   auto selected = [&](const char* name) {
-    return only.empty() || only.find("," + std::string(name) + ",") != std::string::npos;
+    std::string key = ",";
+    key += name;
+    key += ',';
+    return only.empty() || only.find(key) != std::string::npos;
   };
   const std::string glint_dir = "tests/conformance/glint/";
   const std::string glref_dir = "../shared/tools/glref/scenes/";
@@ -109,9 +116,11 @@ int main(int argc, char** argv) {
       opt.threads = threads;
       std::vector<double> t, tv, ts, tl, tt;
       glint::render::RenderStats stats;
+      // Frame after frame into the same result, as glref draws into the same framebuffer.
+      glint::render::RenderResult r;
       for (int f = 0; f <= frames; ++f) {
         const auto t0 = clock_type::now();
-        auto r = glint::render::render(*scene, opt);
+        glint::render::render(*scene, opt, r);
         const double ms = ms_since(t0);
         stats = r.stats;
         if (f == 0) continue;

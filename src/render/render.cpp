@@ -1,6 +1,7 @@
 #include "glint/render/render.h"
 
 #include <tbb/blocked_range2d.h>
+#include <tbb/enumerable_thread_specific.h>
 #include <tbb/info.h>
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
@@ -59,12 +60,17 @@ raster::Cull to_raster(CullMode c) {
   return raster::Cull::none;
 }
 
-FloatImage make_image(const Scene& scene, const RenderOptions& options) {
-  FloatImage img;
+void resize_image(FloatImage& img, const Scene& scene, const RenderOptions& options) {
   img.width = scene.image.width;
   img.height = scene.image.height;
   img.channel_names = output_channels(options);
-  img.pixels.assign(size_t(img.width) * size_t(img.height) * img.channel_names.size(), 0.0f);
+  // Every pixel is written by the shading pass.
+  img.pixels.resize(size_t(img.width) * size_t(img.height) * img.channel_names.size());
+}
+
+FloatImage make_image(const Scene& scene, const RenderOptions& options) {
+  FloatImage img;
+  resize_image(img, scene, options);
   return img;
 }
 
@@ -83,10 +89,22 @@ void for_each_tile(int width, int height, F&& tile) {
 }  // namespace
 
 RenderResult render(const Scene& scene, const RenderOptions& options) {
-  auto frame = std::make_shared<VisibleFrame>();
-  frame->key = geometry_key(scene);
   RenderResult result;
-  result.image = make_image(scene, options);
+  render(scene, options, result);
+  return result;
+}
+
+void render(const Scene& scene, const RenderOptions& options, RenderResult& result) {
+  // Reuse the previous frame's buffers when this result is their only owner.
+  std::shared_ptr<VisibleFrame> frame;
+  if (result.visible && result.visible.use_count() == 1)
+    frame = std::const_pointer_cast<VisibleFrame>(std::move(result.visible));
+  else
+    frame = std::make_shared<VisibleFrame>();
+  result.visible.reset();
+  frame->key = geometry_key(scene);
+  resize_image(result.image, scene, options);
+  result.stats = {};
   tbb::task_arena arena(resolve_threads(options.threads));
   using clock = std::chrono::steady_clock;
   auto ms = [](clock::time_point a, clock::time_point b) {
@@ -108,8 +126,11 @@ RenderResult render(const Scene& scene, const RenderOptions& options) {
     in.clip = frame->clip;
     in.indices = frame->indices;
     in.draws = draws;
-    raster::FrameSetupPtr setup = raster::setup(in);
-    frame->visibility = raster::make_visibility(in.width, in.height, in.samples);
+    frame->setup = raster::setup(in, std::move(frame->setup));
+    const raster::FrameSetup& setup = *frame->setup;
+    if (frame->visibility.width != in.width || frame->visibility.height != in.height ||
+        frame->visibility.samples != in.samples)
+      frame->visibility = raster::make_visibility(in.width, in.height, in.samples);
     const auto t2 = clock::now();
 
     ShadingState state;
@@ -119,16 +140,18 @@ RenderResult render(const Scene& scene, const RenderOptions& options) {
     // One task per tile: rasterize its bin, then shade it while it is still in cache.
     const int ts = raster::kTileSize;
     std::atomic<size_t> shaded{0}, covered{0};
+    tbb::enumerable_thread_specific<TileScratch> scratch;
     for_each_tile(in.width, in.height, [&](int tx, int ty) {
-      raster::rasterize_tile(*setup, tx, ty, frame->visibility);
-      const RegionCounts c =
-          shade_region(state, *frame, tx * ts, ty * ts, std::min(in.width, (tx + 1) * ts),
-                       std::min(in.height, (ty + 1) * ts), result.image);
+      raster::rasterize_tile(setup, tx, ty, frame->visibility);
+      const RegionCounts c = shade_region(state, *frame, tx * ts, ty * ts,
+                                          std::min(in.width, (tx + 1) * ts),
+                                          std::min(in.height, (ty + 1) * ts), result.image,
+                                          scratch.local());
       shaded += c.shaded;
       covered += c.covered;
     });
     result.stats.triangles = frame->triangle_object.size();
-    result.stats.triangles_rasterized = raster::setup_triangle_count(*setup);
+    result.stats.triangles_rasterized = raster::setup_triangle_count(setup);
     result.stats.shaded = shaded;
     result.stats.covered_samples = covered;
     const auto t4 = clock::now();
@@ -138,7 +161,6 @@ RenderResult render(const Scene& scene, const RenderOptions& options) {
     result.stats.tiles_ms = ms(t3, t4);
   });
   result.visible = std::move(frame);
-  return result;
 }
 
 bool can_reshade(const VisibleFrame& visible, const Scene& b, std::string* why) {
@@ -172,9 +194,10 @@ FloatImage reshade(const VisibleFrame& visible, const Scene& scene, const Render
     ShadingState state;
     prepare_shading(scene, options, visible, state);
     const int ts = raster::kTileSize;
+    tbb::enumerable_thread_specific<TileScratch> scratch;
     for_each_tile(image.width, image.height, [&](int tx, int ty) {
       shade_region(state, visible, tx * ts, ty * ts, std::min(image.width, (tx + 1) * ts),
-                   std::min(image.height, (ty + 1) * ts), image);
+                   std::min(image.height, (ty + 1) * ts), image, scratch.local());
     });
   });
   return image;

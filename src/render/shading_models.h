@@ -7,6 +7,7 @@
 
 #include "glint/raster/visibility.h"
 #include "render/shading_pass.h"
+#include "render/vertex_stage.h"
 
 namespace glint::render {
 
@@ -33,11 +34,12 @@ inline glm::dvec3 barycentrics(const VisibleFrame& f, uint32_t tri, vec2 pos, fl
   glm::dvec3 b = glm::cross(a, e);
   const double sum = b.x + b.y + b.z;
   if (sum == 0.0 || !std::isfinite(sum)) return glm::dvec3(1.0 / 3.0);
-  return b / sum;
+  return b * (1.0 / sum);
 }
 
-template <class T>
-inline T interpolate(const std::vector<T>& attr, const uint32_t* idx, const glm::dvec3& b) {
+template <class Array>
+inline auto interpolate(const Array& attr, const uint32_t* idx, const glm::dvec3& b) {
+  using T = typename Array::value_type;
   return T(float(b.x) * attr[idx[0]] + float(b.y) * attr[idx[1]] + float(b.z) * attr[idx[2]]);
 }
 
@@ -73,7 +75,7 @@ inline vec3 shade_per_pixel(const ShadingState& s, const ShadingState::ObjectSha
 }
 
 // Shades triangle id `id` (with its facing bit) at `pos` into out[0..2]; with debug layers
-// also the per-term channels into out[4..4+extra).
+// also the per-term channels into out[3..3+extra).
 inline void shade_sample(const SampleContext& ctx, uint32_t id, vec2 pos, float* out, int extra) {
   const ShadingState& s = ctx.state;
   const VisibleFrame& f = ctx.frame;
@@ -115,7 +117,7 @@ inline void shade_sample(const SampleContext& ctx, uint32_t id, vec2 pos, float*
     n = glm::normalize(interpolate(f.eye_normal, idx, b));
   } else {
     p = f.eye_position[idx[2]];
-    n = o.model == ShadingModel::flat ? f.eye_face_normal[tri] : f.eye_normal[idx[2]];
+    n = o.model == ShadingModel::flat ? eye_face_normal(f, *s.scene, tri) : f.eye_normal[idx[2]];
   }
   if (back) n = -n;
   const auto model = o.model == ShadingModel::phong ? shade::SpecularModel::reflection
@@ -123,7 +125,7 @@ inline void shade_sample(const SampleContext& ctx, uint32_t id, vec2 pos, float*
   const shade::LightTerms t =
       shade::light_terms(s.inputs, back ? o.back : o.front, p, n, model, s.debug_light);
   const vec3 terms[4] = {t.ambient, t.diffuse, t.specular, t.emission};
-  float* d = out + 4;
+  float* d = out + 3;
   for (const vec3& v : terms) {
     *d++ = v.r;
     *d++ = v.g;

@@ -38,6 +38,13 @@ float rescale_normal_factor(const mat4& model_view) {
   return f > 0.0f ? 1.0f / std::sqrt(f) : 1.0f;
 }
 
+vec3 eye_face_normal(const VisibleFrame& frame, const Scene& scene, uint32_t tri) {
+  const uint32_t oi = frame.triangle_object[tri];
+  const ObjectRange& r = frame.ranges[oi];
+  const vec3 n = scene.objects[oi].mesh->face_normals[tri - r.first_triangle];
+  return apply_policy(r.normal_matrix * n, r.normals, r.rescale);
+}
+
 void run_vertex_stage(const Scene& scene, VisibleFrame& frame) {
   frame.view = view_matrix(scene.camera);
   frame.projection = projection_matrix(scene.camera, scene.image.width, scene.image.height);
@@ -60,19 +67,21 @@ void run_vertex_stage(const Scene& scene, VisibleFrame& frame) {
   frame.clip.resize(vertices);
   frame.eye_position.resize(vertices);
   frame.eye_normal.resize(vertices);
-  frame.eye_face_normal.resize(triangles);
   frame.indices.resize(triangles * 3);
   frame.triangle_object.resize(triangles);
 
   tbb::parallel_for(size_t(0), scene.objects.size(), [&](size_t oi) {
     const Object& o = scene.objects[oi];
     const geom::Mesh& mesh = *o.mesh;
-    const ObjectRange& r = frame.ranges[oi];
     // The model-view and MVP are formed in float exactly as GL does (V·M, then P·(V·M)).
     const mat4 mv = frame.view * o.model;
     const mat4 mvp = frame.projection * mv;
-    const mat3 normal_matrix = glm::transpose(glm::inverse(mat3(mv)));
-    const float rescale = rescale_normal_factor(mv);
+    ObjectRange& r = frame.ranges[oi];
+    r.normal_matrix = glm::transpose(glm::inverse(mat3(mv)));
+    r.rescale = rescale_normal_factor(mv);
+    r.normals = o.normals;
+    const mat3 normal_matrix = r.normal_matrix;
+    const float rescale = r.rescale;
 
     tbb::parallel_for(tbb::blocked_range<size_t>(0, mesh.vertex_count(), kVertexGrain),
                       [&](const tbb::blocked_range<size_t>& br) {
@@ -93,8 +102,6 @@ void run_vertex_stage(const Scene& scene, VisibleFrame& frame) {
             for (int k = 0; k < 3; ++k)
               frame.indices[3 * g + k] = r.first_vertex + mesh.indices[3 * t + k];
             frame.triangle_object[g] = uint32_t(oi);
-            frame.eye_face_normal[g] =
-                apply_policy(normal_matrix * mesh.face_normals[t], o.normals, rescale);
           }
         });
   });

@@ -6,6 +6,7 @@
 #include <memory>
 #include <vector>
 
+#include "glint/core/huge_pages.h"
 #include "glint/raster/raster.h"
 #include "glint/raster/visibility.h"
 #include "glint/render/render.h"
@@ -18,6 +19,11 @@ struct ObjectRange {
   uint32_t vertex_count = 0;
   uint32_t first_triangle = 0;
   uint32_t triangle_count = 0;
+  // How the object's normals reach eye space (for face normals, made only where flat
+  // shading asks for them).
+  mat3 normal_matrix{1.0f};  // inverse transpose of the model-view
+  float rescale = 1.0f;      // GL_RESCALE_NORMAL factor
+  NormalsPolicy normals = NormalsPolicy::normalize;
 };
 
 // What must be equal between two scenes for visibility to be reusable.
@@ -39,13 +45,14 @@ class VisibleFrame {
   mat4 view{1.0f};
   mat4 projection{1.0f};
   std::vector<ObjectRange> ranges;     // one per scene object
-  std::vector<vec4> clip;              // per vertex
-  std::vector<vec3> eye_position;      // per vertex
-  std::vector<vec3> eye_normal;        // per vertex, after the normals policy
-  std::vector<vec3> eye_face_normal;   // per triangle, after the normals policy
-  std::vector<uint32_t> indices;       // frame-wide vertex indices, 3 per triangle
-  std::vector<uint32_t> triangle_object;  // per triangle: index into ranges / scene objects
+  // Frame-sized arrays, written in full by the vertex stage (huge pages, no zero fill).
+  FrameVector<vec4> clip;              // per vertex
+  FrameVector<vec3> eye_position;      // per vertex
+  FrameVector<vec3> eye_normal;        // per vertex, after the normals policy
+  FrameVector<uint32_t> indices;       // frame-wide vertex indices, 3 per triangle
+  FrameVector<uint32_t> triangle_object;  // per triangle: index into ranges / scene objects
   raster::VisibilityBuffer visibility;
+  raster::FrameSetupPtr setup;  // kept only to lend its buffers to the next frame's setup
 };
 
 }  // namespace glint::render

@@ -42,6 +42,11 @@ struct RenderResult {
 // Throws glint::Error only for limits the builder cannot know (e.g. too many triangles).
 RenderResult render(const Scene& scene, const RenderOptions& options);
 
+// The same into `result`, reusing its buffers (image, and the visible frame when nobody
+// else holds it) instead of allocating fresh memory: for frame after frame of a sweep or a
+// benchmark. The image equals render(scene, options).image bit for bit.
+void render(const Scene& scene, const RenderOptions& options, RenderResult& result);
+
 // True when `b` differs from the scene `visible` was made from only in shading parameters,
 // so reshade() applies. `why` gets the first difference otherwise.
 bool can_reshade(const VisibleFrame& visible, const Scene& b, std::string* why = nullptr);

@@ -64,6 +64,31 @@ TEST(Render, IdenticalAtAnyThreadCount) {
   }
 }
 
+TEST(Render, ReusedBuffersGiveTheSameImage) {
+  // Frame after frame into one result: other sizes and sample counts in between, and a
+  // result whose visible frame is still held elsewhere (it must not be overwritten).
+  const Scene a = scene_from(busy(4));
+  const Scene b = scene_from(busy(1));
+  const FloatImage fresh_a = render(a, {}).image;
+  const FloatImage fresh_b = render(b, {}).image;
+  RenderResult r;
+  render(a, {}, r);
+  EXPECT_TRUE(r.image.pixels == fresh_a.pixels);
+  render(b, {}, r);
+  EXPECT_TRUE(r.image.pixels == fresh_b.pixels);
+  const std::shared_ptr<const VisibleFrame> held = r.visible;
+  render(a, {}, r);
+  EXPECT_TRUE(r.image.pixels == fresh_a.pixels);
+  EXPECT_NE(r.visible, held);
+  EXPECT_TRUE(reshade(*held, b, {}).pixels == fresh_b.pixels);
+  Scene small = b;
+  small.image.width = 17;
+  small.image.height = 9;
+  render(small, {}, r);
+  EXPECT_EQ(r.image.pixels.size(), size_t(17 * 9 * 4));
+  EXPECT_TRUE(r.image.pixels == render(small, {}).image.pixels);
+}
+
 TEST(Render, BackgroundIsExactAndOpaque) {
   const Scene s = scene_from(busy(4));
   const FloatImage img = render(s, {}).image;
