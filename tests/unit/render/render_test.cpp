@@ -141,6 +141,41 @@ TEST(Render, ReshadeRefusesGeometryChanges) {
   EXPECT_TRUE(can_reshade(*first.visible, scene_from(busy(1))));
 }
 
+TEST(Render, DebugLayersSplitTheColourIntoItsTerms) {
+  // clamp off and per-pixel models: the four term layers add up to the colour, and the focus
+  // light's factors are those of the equation (a directional light: attenuation and spot 1).
+  const Scene s = scene_from(R"(glint 1
+image { size 64 48 }
+camera { position [0 0 4] }
+lighting { clamp off }
+light sun directional { direction [-1 -1 -1]  ambient [0.1 0.1 0.1]  diffuse [0.7 0.7 0.6] }
+light bulb point { position [1 1 2]  attenuation [1 0 0.5]  diffuse [0.4 0.2 0.2] }
+object a { icosphere 3  material { ambient [0.2 0.1 0.1]  diffuse [0.6 0.3 0.3]  specular [1 1 1]
+                                   shininess 20  emission [0.05 0 0] }  shading blinn_phong }
+)");
+  RenderOptions opt;
+  opt.debug_layers = true;
+  opt.debug_light = 0;
+  const FloatImage img = render(s, opt).image;
+  ASSERT_EQ(img.channels(), 19);
+  EXPECT_EQ(img.channel_names[4], "ambient.R");
+  EXPECT_EQ(img.channel_names[16], "light.n_dot_l");
+  int covered = 0;
+  for (int y = 0; y < img.height; ++y)
+    for (int x = 0; x < img.width; ++x) {
+      const float* p = img.pixel(x, y);
+      if (p[13] != 0.05f) continue;  // emission.R: 0.05 on the sphere, 0 on the background
+      ++covered;
+      for (int c = 0; c < 3; ++c)
+        EXPECT_NEAR(p[c], p[4 + c] + p[7 + c] + p[10 + c] + p[13 + c], 1e-6f) << x << "," << y;
+      EXPECT_GE(p[16], -1.0f);
+      EXPECT_LE(p[16], 1.0f);
+      EXPECT_EQ(p[17], 1.0f);  // spot factor of a light without a cone
+      EXPECT_EQ(p[18], 1.0f);  // a directional light is not attenuated
+    }
+  EXPECT_GT(covered, 600);
+}
+
 TEST(VertexStage, NonUniformScaleUsesTheInverseTranspose) {
   // An ellipsoid x²/4 + y² + z² = 1 (sphere scaled [2 1 1]): the normal at the surface point
   // (2cosθ, sinθ, 0) is proportional to (cosθ/2, sinθ, 0).
