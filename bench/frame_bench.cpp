@@ -52,7 +52,7 @@ double field(const std::string& text, const std::string& key) {
 }
 
 struct Model {
-  const char* name;       // glint shading model
+  const char* name;  // glint shading model
   const char* glint_scene;
   const char* glref_scene;
   const char* glref_shading;  // glref --shading override or nullptr
@@ -97,8 +97,8 @@ int main(int argc, char** argv) {
 
   std::printf("frame_bench: %d frames after 1 warm-up, median; 1920x1080, 1 sample/pixel\n",
               frames);
-  std::printf("%-12s %2s | %9s %9s %8s %8s | %11s %8s | %7s\n", "model", "T", "glint_ms",
-              "min_ms", "Mtri/s", "Msmp/s", "llvmpipe_ms", "min_ms", "ratio");
+  std::printf("%-12s %2s | %9s %9s %8s %8s | %11s %8s | %7s\n", "model", "T", "glint_ms", "min_ms",
+              "Mtri/s", "Msmp/s", "llvmpipe_ms", "min_ms", "ratio");
   for (const Model& m : models) {
     if (!selected(m.name)) continue;
     glint::SourceManager sources;
@@ -136,13 +136,13 @@ int main(int argc, char** argv) {
       if (m.glref_shading) cmd += std::string(" --shading ") + m.glref_shading;
       const std::string out = run(cmd + " 2>&1");
       const double gl = field(out, "median_ms"), gl_min = field(out, "min_ms");
-      std::printf("%-12s %2d | %9.1f %9.1f %8.2f %8.2f | %11.1f %8.1f | %7.3f\n", m.name,
-                  threads, med, *std::min_element(t.begin(), t.end()),
-                  double(stats.triangles) / med / 1e3, double(stats.shaded) / med / 1e3, gl,
-                  gl_min, gl > 0 ? med / gl : 0.0);
-      std::printf("%-12s    stages (median ms): vertex %.1f, setup+binning %.1f, lighting %.1f, "
-                  "tiles %.1f\n",
-                  "", median(tv), median(ts), median(tl), median(tt));
+      std::printf("%-12s %2d | %9.1f %9.1f %8.2f %8.2f | %11.1f %8.1f | %7.3f\n", m.name, threads,
+                  med, *std::min_element(t.begin(), t.end()), double(stats.triangles) / med / 1e3,
+                  double(stats.shaded) / med / 1e3, gl, gl_min, gl > 0 ? med / gl : 0.0);
+      std::printf(
+          "%-12s    stages (median ms): vertex %.1f, setup+binning %.1f, lighting %.1f, "
+          "tiles %.1f\n",
+          "", median(tv), median(ts), median(tl), median(tt));
       std::fflush(stdout);
     }
   }

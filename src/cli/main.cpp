@@ -17,9 +17,10 @@ int main(int argc, char** argv) {
   RenderArgs r;
   CLI::App* render = app.add_subcommand("render", "Render a scene to PNG, EXR, TIFF or JPEG");
   render->add_option("scene", r.scene, "Scene file (.glint)")->required();
-  render->add_option("-o,--output", r.outputs,
-                     "Output image; may repeat (one render, several files). A directory gets "
-                     "SCENE.png. Default: the scene's output block, else SCENE.png")
+  render
+      ->add_option("-o,--output", r.outputs,
+                   "Output image; may repeat (one render, several files). A directory gets "
+                   "SCENE.png. Default: the scene's output block, else SCENE.png")
       ->type_name("OUT");
   render->add_option("--set", r.sets, "Override a scene parameter: NAME=VALUE (may repeat)")
       ->type_name("NAME=VALUE");
@@ -38,9 +39,10 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({8, 16, 32}));
   render->add_flag("--debug-layers", r.debug_layers,
                    "EXR: add ambient, diffuse, specular and emission layers");
-  render->add_option("--debug-light", r.debug_light,
-                     "EXR: also n.l, spot factor and attenuation of this light (implies "
-                     "--debug-layers)")
+  render
+      ->add_option("--debug-light", r.debug_light,
+                   "EXR: also n.l, spot factor and attenuation of this light (implies "
+                   "--debug-layers)")
       ->type_name("NAME");
   auto* rq = render->add_flag("-q,--quiet")->description("Print only errors");
   auto* rv = render->add_flag("-v,--verbose")->description("Print timings and statistics");

@@ -90,9 +90,9 @@ int run_render(const RenderArgs& args) {
     }
     if (options.debug_light < 0) {
       const std::string close = closest_match(args.debug_light, names);
-      return usage_error(fmt::format("--debug-light: the scene has no light named \"{}\"",
-                                     args.debug_light),
-                         close.empty() ? std::string() : fmt::format("did you mean \"{}\"?", close));
+      return usage_error(
+          fmt::format("--debug-light: the scene has no light named \"{}\"", args.debug_light),
+          close.empty() ? std::string() : fmt::format("did you mean \"{}\"?", close));
     }
   }
 
@@ -100,8 +100,7 @@ int run_render(const RenderArgs& args) {
   const fs::path scene_dir = fs::path(args.scene).parent_path();
   const std::string stem = fs::path(args.scene).stem().string();
   std::string default_name = stem + ".png";
-  if (!scene->output.path.empty())
-    default_name = fs::path(scene->output.path).filename().string();
+  if (!scene->output.path.empty()) default_name = fs::path(scene->output.path).filename().string();
   std::vector<std::string> paths;
   if (args.outputs.empty()) {
     paths.push_back(scene->output.path.empty() ? default_name
@@ -142,7 +141,8 @@ int run_render(const RenderArgs& args) {
     // EXR stays scene-linear unless a colour space (or, on the command line, a display and
     // view) is asked for explicitly.
     color::OutputTransform t = display_transform;
-    if (exr && !cli_display) t = {cli_colorspace ? args.colorspace : scene->output.colorspace, "", ""};
+    if (exr && !cli_display)
+      t = {cli_colorspace ? args.colorspace : scene->output.colorspace, "", ""};
     plan.linear = exr && t.colorspace.empty() && t.display.empty();
     if (!plan.linear) {
       try {
@@ -177,21 +177,24 @@ int run_render(const RenderArgs& args) {
   }
   const auto t_write = clock::now();
   if (args.verbosity == Verbosity::verbose) {
-    auto ms = [](auto a, auto b) { return std::chrono::duration<double, std::milli>(b - a).count(); };
+    auto ms = [](auto a, auto b) {
+      return std::chrono::duration<double, std::milli>(b - a).count();
+    };
     size_t tris = 0;
     for (const Object& o : scene->objects) tris += o.mesh->triangle_count();
     std::printf("scene %s: %dx%d, %d spp, %zu objects, %zu triangles, %zu lights\n",
-                args.scene.c_str(), scene->image.width, scene->image.height,
-                scene->image.samples, scene->objects.size(), tris, scene->lights.size());
+                args.scene.c_str(), scene->image.width, scene->image.height, scene->image.samples,
+                scene->objects.size(), tris, scene->lights.size());
     std::printf("time: load %.1f ms, colour setup %.1f ms, render %.1f ms, write %.1f ms\n",
                 ms(t0, t_load), ms(t_load, t_setup), ms(t_setup, t_render), ms(t_render, t_write));
     std::printf("work: %zu triangles rasterized, %zu samples covered, %zu shaded\n",
                 result.stats.triangles_rasterized, result.stats.covered_samples,
                 result.stats.shaded);
-    std::printf("render stages: vertex %.1f ms, setup+binning %.1f ms, lighting %.1f ms, "
-                "tiles %.1f ms\n",
-                result.stats.vertex_ms, result.stats.setup_ms, result.stats.lighting_ms,
-                result.stats.tiles_ms);
+    std::printf(
+        "render stages: vertex %.1f ms, setup+binning %.1f ms, lighting %.1f ms, "
+        "tiles %.1f ms\n",
+        result.stats.vertex_ms, result.stats.setup_ms, result.stats.lighting_ms,
+        result.stats.tiles_ms);
     rusage usage{};
     getrusage(RUSAGE_SELF, &usage);
     std::printf("peak memory: %.1f MiB\n", double(usage.ru_maxrss) / 1024.0);

@@ -12,8 +12,8 @@
 #include <span>
 #include <vector>
 
-#include "glint/raster/raster.h"
 #include "glint/core/huge_pages.h"
+#include "glint/raster/raster.h"
 
 namespace glint::raster {
 

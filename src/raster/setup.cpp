@@ -49,7 +49,6 @@ constexpr uint32_t kOutFrustum = 0x3fu << 8;
 
 constexpr float kGuardBand = float(kGuardBandNdc);
 
-
 int32_t round_to_int(float v) {
 #if defined(__SSE__) || defined(_M_X64)
   return _mm_cvtss_si32(_mm_set_ss(v));  // round to nearest even, like lrint, but inline

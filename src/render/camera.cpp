@@ -17,8 +17,8 @@ mat4 projection_matrix(const Camera& camera, int width, int height) {
     const double h = double(camera.ortho_height) / 2.0;
     return mat4(glm::ortho(-h * aspect, h * aspect, -h, h, near_plane, far_plane));
   }
-  return mat4(glm::perspective(glm::radians(double(camera.fov_y_deg)), aspect, near_plane,
-                               far_plane));
+  return mat4(
+      glm::perspective(glm::radians(double(camera.fov_y_deg)), aspect, near_plane, far_plane));
 }
 
 }  // namespace glint::render

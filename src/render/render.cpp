@@ -30,8 +30,7 @@ GeometryKey geometry_key(const Scene& scene) {
   k.width = scene.image.width;
   k.height = scene.image.height;
   k.samples = scene.image.samples;
-  for (const Object& o : scene.objects)
-    k.objects.push_back({o.mesh, o.model, o.cull, o.normals});
+  for (const Object& o : scene.objects) k.objects.push_back({o.mesh, o.model, o.cull, o.normals});
   return k;
 }
 
@@ -143,10 +142,9 @@ void render(const Scene& scene, const RenderOptions& options, RenderResult& resu
     tbb::enumerable_thread_specific<TileScratch> scratch;
     for_each_tile(in.width, in.height, [&](int tx, int ty) {
       raster::rasterize_tile(setup, tx, ty, frame->visibility);
-      const RegionCounts c = shade_region(state, *frame, tx * ts, ty * ts,
-                                          std::min(in.width, (tx + 1) * ts),
-                                          std::min(in.height, (ty + 1) * ts), result.image,
-                                          scratch.local());
+      const RegionCounts c =
+          shade_region(state, *frame, tx * ts, ty * ts, std::min(in.width, (tx + 1) * ts),
+                       std::min(in.height, (ty + 1) * ts), result.image, scratch.local());
       shaded += c.shaded;
       covered += c.covered;
     });
@@ -170,8 +168,7 @@ bool can_reshade(const VisibleFrame& visible, const Scene& b, std::string* why) 
   };
   const GeometryKey& a = visible.key;
   if (!same_camera(a.camera, b.camera)) return fail("the camera changed");
-  if (a.width != b.image.width || a.height != b.image.height)
-    return fail("the image size changed");
+  if (a.width != b.image.width || a.height != b.image.height) return fail("the image size changed");
   if (a.samples != b.image.samples) return fail("the samples per pixel changed");
   if (a.objects.size() != b.objects.size()) return fail("the number of objects changed");
   for (size_t i = 0; i < b.objects.size(); ++i) {

@@ -70,8 +70,7 @@ inline vec3 shade_per_pixel(const ShadingState& s, const ShadingState::ObjectSha
   const vec3 p = interpolate(f.eye_position, idx, b);
   vec3 n = glm::normalize(interpolate(f.eye_normal, idx, b));
   if (back) n = -n;
-  return clamp_colour(shade::light_point(s.inputs, back ? o.back : o.front, p, n, model),
-                      s.clamp);
+  return clamp_colour(shade::light_point(s.inputs, back ? o.back : o.front, p, n, model), s.clamp);
 }
 
 // Shades triangle id `id` (with its facing bit) at `pos` into out[0..2]; with debug layers

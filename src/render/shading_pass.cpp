@@ -24,11 +24,12 @@ bool is_per_pixel(ShadingModel m) {
 }
 
 shade::SpecularModel specular_model(ShadingModel m) {
-  return m == ShadingModel::phong ? shade::SpecularModel::reflection
-                                  : shade::SpecularModel::blinn;
+  return m == ShadingModel::phong ? shade::SpecularModel::reflection : shade::SpecularModel::blinn;
 }
 
-vec3 clamp_if(vec3 c, bool clamp) { return clamp ? glm::clamp(c, vec3(0.0f), vec3(1.0f)) : c; }
+vec3 clamp_if(vec3 c, bool clamp) {
+  return clamp ? glm::clamp(c, vec3(0.0f), vec3(1.0f)) : c;
+}
 
 // Lights `count` points given by `point(i)` -> (p, n) with one material, writing clamp_if'd
 // colours through `store(i, colour)`, in blocks laid out for the batched kernel.
@@ -44,8 +45,8 @@ void light_points(const ShadingState& s, const shade::SurfaceMaterial& m,
       px[i] = p.x, py[i] = p.y, pz[i] = p.z;
       nx[i] = nn.x, ny[i] = nn.y, nz[i] = nn.z;
     }
-    const shade::PointBatch batch{px.data(), py.data(), pz.data(), nx.data(), ny.data(),
-                                  nz.data(), n};
+    const shade::PointBatch batch{px.data(), py.data(), pz.data(), nx.data(),
+                                  ny.data(), nz.data(), n};
     shade::light_batch(s.inputs, m, batch, model, r.data(), g.data(), b.data());
     for (size_t i = 0; i < n; ++i) store(base + i, clamp_if(vec3(r[i], g[i], b[i]), s.clamp));
   }
@@ -108,29 +109,29 @@ void prepare_shading(const Scene& scene, const RenderOptions& options, const Vis
     if (!vertex && !face) return;
     const size_t first = vertex ? r.first_vertex : r.first_triangle;
     const size_t count = vertex ? r.vertex_count : r.triangle_count;
-    tbb::parallel_for(
-        tbb::blocked_range<size_t>(first, first + count, kLightingGrain),
-        [&](const tbb::blocked_range<size_t>& br) {
-          const size_t b0 = br.begin(), n = br.size();
-          auto point = [&](bool back) {
-            return [&, back](size_t i) {
-              const size_t k = b0 + i;
-              // flat: lit once at the provoking (last) vertex, with the face normal.
-              const vec3 p = vertex ? frame.eye_position[k]
-                                    : frame.eye_position[frame.indices[3 * k + 2]];
-              const vec3 nn = vertex ? frame.eye_normal[k]
-                                     : eye_face_normal(frame, scene, uint32_t(k));
-              return std::pair<vec3, vec3>(p, back ? -nn : nn);
-            };
-          };
-          FrameVector<vec3>& front_out = vertex ? state.vertex_front : state.face_front;
-          FrameVector<vec3>& back_out = vertex ? state.vertex_back : state.face_back;
-          light_points(state, s.front, blinn, n, point(false),
-                       [&](size_t i, vec3 c) { front_out[b0 + i] = c; });
-          if (state.two_sided)
-            light_points(state, s.back, blinn, n, point(true),
-                         [&](size_t i, vec3 c) { back_out[b0 + i] = c; });
-        });
+    tbb::parallel_for(tbb::blocked_range<size_t>(first, first + count, kLightingGrain),
+                      [&](const tbb::blocked_range<size_t>& br) {
+                        const size_t b0 = br.begin(), n = br.size();
+                        auto point = [&](bool back) {
+                          return [&, back](size_t i) {
+                            const size_t k = b0 + i;
+                            // flat: lit once at the provoking (last) vertex, with the face normal.
+                            const vec3 p = vertex ? frame.eye_position[k]
+                                                  : frame.eye_position[frame.indices[3 * k + 2]];
+                            const vec3 nn = vertex ? frame.eye_normal[k]
+                                                   : eye_face_normal(frame, scene, uint32_t(k));
+                            return std::pair<vec3, vec3>(p, back ? -nn : nn);
+                          };
+                        };
+                        FrameVector<vec3>& front_out =
+                            vertex ? state.vertex_front : state.face_front;
+                        FrameVector<vec3>& back_out = vertex ? state.vertex_back : state.face_back;
+                        light_points(state, s.front, blinn, n, point(false),
+                                     [&](size_t i, vec3 c) { front_out[b0 + i] = c; });
+                        if (state.two_sided)
+                          light_points(state, s.back, blinn, n, point(true),
+                                       [&](size_t i, vec3 c) { back_out[b0 + i] = c; });
+                      });
   });
 }
 

@@ -94,16 +94,15 @@ void run_vertex_stage(const Scene& scene, VisibleFrame& frame) {
                               apply_policy(normal_matrix * mesh.normals[v], o.normals, rescale);
                         }
                       });
-    tbb::parallel_for(
-        tbb::blocked_range<size_t>(0, mesh.triangle_count(), kVertexGrain),
-        [&](const tbb::blocked_range<size_t>& br) {
-          for (size_t t = br.begin(); t < br.end(); ++t) {
-            const size_t g = r.first_triangle + t;
-            for (int k = 0; k < 3; ++k)
-              frame.indices[3 * g + k] = r.first_vertex + mesh.indices[3 * t + k];
-            frame.triangle_object[g] = uint32_t(oi);
-          }
-        });
+    tbb::parallel_for(tbb::blocked_range<size_t>(0, mesh.triangle_count(), kVertexGrain),
+                      [&](const tbb::blocked_range<size_t>& br) {
+                        for (size_t t = br.begin(); t < br.end(); ++t) {
+                          const size_t g = r.first_triangle + t;
+                          for (int k = 0; k < 3; ++k)
+                            frame.indices[3 * g + k] = r.first_vertex + mesh.indices[3 * t + k];
+                          frame.triangle_object[g] = uint32_t(oi);
+                        }
+                      });
   });
 }
 

@@ -44,12 +44,12 @@ class VisibleFrame {
   GeometryKey key;
   mat4 view{1.0f};
   mat4 projection{1.0f};
-  std::vector<ObjectRange> ranges;     // one per scene object
+  std::vector<ObjectRange> ranges;  // one per scene object
   // Frame-sized arrays, written in full by the vertex stage (huge pages, no zero fill).
-  FrameVector<vec4> clip;              // per vertex
-  FrameVector<vec3> eye_position;      // per vertex
-  FrameVector<vec3> eye_normal;        // per vertex, after the normals policy
-  FrameVector<uint32_t> indices;       // frame-wide vertex indices, 3 per triangle
+  FrameVector<vec4> clip;                 // per vertex
+  FrameVector<vec3> eye_position;         // per vertex
+  FrameVector<vec3> eye_normal;           // per vertex, after the normals policy
+  FrameVector<uint32_t> indices;          // frame-wide vertex indices, 3 per triangle
   FrameVector<uint32_t> triangle_object;  // per triangle: index into ranges / scene objects
   raster::VisibilityBuffer visibility;
   raster::FrameSetupPtr setup;  // kept only to lend its buffers to the next frame's setup

@@ -10,9 +10,9 @@
 #include <cstdint>
 #include <cstdlib>
 #include <memory>
+#include <new>
 #include <type_traits>
 #include <utility>
-#include <new>
 #include <vector>
 
 #if defined(__linux__)

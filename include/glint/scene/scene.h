@@ -33,8 +33,9 @@ inline constexpr float kNoSpotCutoffDeg = 180.0f;
 struct Light {
   std::string name;
   LightType type = LightType::point;
-  vec3 position{0.0f};              // world space (point, spot)
-  vec3 direction{0.0f, 0.0f, -1.0f};// world space: travel direction (directional), cone axis (spot)
+  vec3 position{0.0f};  // world space (point, spot)
+  // World space: the travel direction (directional), the cone axis (spot).
+  vec3 direction{0.0f, 0.0f, -1.0f};
   vec3 ambient{0.0f};
   vec3 diffuse{1.0f};
   vec3 specular{1.0f};
@@ -73,8 +74,8 @@ struct Camera {
   vec3 position{0.0f, 0.0f, 5.0f};
   vec3 look_at{0.0f};
   vec3 up{0.0f, 1.0f, 0.0f};
-  float fov_y_deg = 45.0f;     // perspective: vertical field of view
-  float ortho_height = 2.0f;   // orthographic: view height in world units
+  float fov_y_deg = 45.0f;    // perspective: vertical field of view
+  float ortho_height = 2.0f;  // orthographic: view height in world units
   float near_plane = 0.1f;
   float far_plane = 100.0f;
 };
@@ -90,15 +91,15 @@ struct LightModel {
   vec3 ambient{0.2f};  // GL_LIGHT_MODEL_AMBIENT
   bool two_sided = false;
   bool local_viewer = false;
-  bool clamp = true;   // clamp lit colours to [0,1] as GL does; off keeps HDR values
+  bool clamp = true;  // clamp lit colours to [0,1] as GL does; off keeps HDR values
 };
 
 struct OutputSettings {
-  std::string path;         // empty: the CLI picks SCENE.png; relative to the scene file
-  std::string colorspace;   // OCIO colour space for the output, or empty
-  std::string display;      // OCIO display (with view), or empty
+  std::string path;        // empty: the CLI picks SCENE.png; relative to the scene file
+  std::string colorspace;  // OCIO colour space for the output, or empty
+  std::string display;     // OCIO display (with view), or empty
   std::string view;
-  int bit_depth = 0;        // 0 = the format's default (8 for PNG/JPEG/TIFF, 16 (half) for EXR)
+  int bit_depth = 0;  // 0 = the format's default (8 for PNG/JPEG/TIFF, 16 (half) for EXR)
   FileLoc loc = kNoLoc;
 };
 

@@ -50,8 +50,8 @@ Outcome glint(const std::string& args) {
   const fs::path out = dir / ("out" + id + ".txt");
   const fs::path err = dir / ("err" + id + ".txt");
   const std::string cmd = std::string("cd '") + GLINT_SOURCE_DIR + "' && env -u OCIO '" +
-                          GLINT_EXE + "' " + args + " >'" + out.string() + "' 2>'" +
-                          err.string() + "' </dev/null";
+                          GLINT_EXE + "' " + args + " >'" + out.string() + "' 2>'" + err.string() +
+                          "' </dev/null";
   const int status = std::system(cmd.c_str());
   Outcome r;
   r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
@@ -60,7 +60,9 @@ Outcome glint(const std::string& args) {
   return r;
 }
 
-void write(const fs::path& p, const std::string& text) { std::ofstream(p) << text; }
+void write(const fs::path& p, const std::string& text) {
+  std::ofstream(p) << text;
+}
 
 const char* kTiny = R"(glint 1
 image { size 32 24 }
@@ -100,8 +102,8 @@ TEST(Cli, UsageErrorsExitTwo) {
 TEST(Cli, RenderWritesPngAndExrFromOneRender) {
   const fs::path d = scratch("render");
   write(d / "tiny.glint", kTiny);
-  const Outcome r = glint("render " + (d / "tiny.glint").string() + " -o " + (d / "a.png").string() +
-                      " -o " + (d / "a.exr").string());
+  const Outcome r = glint("render " + (d / "tiny.glint").string() + " -o " +
+                          (d / "a.png").string() + " -o " + (d / "a.exr").string());
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_EQ(r.out, "wrote " + (d / "a.png").string() + "\nwrote " + (d / "a.exr").string() + "\n");
   EXPECT_EQ(r.err, "");
@@ -125,7 +127,8 @@ TEST(Cli, OutputIntoADirectoryAndQuiet) {
   const fs::path d = scratch("dir");
   write(d / "tiny.glint", kTiny);
   fs::create_directories(d / "out");
-  const Outcome r = glint("render -q " + (d / "tiny.glint").string() + " -o " + (d / "out").string());
+  const Outcome r =
+      glint("render -q " + (d / "tiny.glint").string() + " -o " + (d / "out").string());
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_EQ(r.out, "");
   EXPECT_TRUE(fs::exists(d / "out" / "tiny.png"));
@@ -176,7 +179,7 @@ TEST(Cli, UnwritableOutputExitsOneAndLeavesNothing) {
   const fs::path d = scratch("unwritable");
   write(d / "tiny.glint", kTiny);
   const Outcome r = glint("render " + (d / "tiny.glint").string() + " -o " +
-                      (d / "no" / "such" / "dir" / "x.png").string());
+                          (d / "no" / "such" / "dir" / "x.png").string());
   EXPECT_EQ(r.code, 1);
   EXPECT_NE(r.err.find("x.png"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(d / "no"));
@@ -202,7 +205,7 @@ TEST(Cli, DebugLayersInExr) {
   const fs::path d = scratch("debug");
   write(d / "tiny.glint", kTiny);
   const Outcome r = glint("render " + (d / "tiny.glint").string() + " -o " +
-                      (d / "x.exr").string() + " --debug-light l");
+                          (d / "x.exr").string() + " --debug-light l");
   ASSERT_EQ(r.code, 0) << r.err;
   const io::ImageFileInfo info = io::read_image_info((d / "x.exr").string());
   EXPECT_EQ(info.channel_names.size(), 19u);
@@ -218,8 +221,8 @@ TEST(Cli, DebugLayersInExr) {
 // must be the background. Float EXR: 1e-4; PNG: the sRGB encoding of those values ±1 code.
 TEST(Cli, EndToEndExampleMatchesTheEquation) {
   const fs::path d = scratch("e2e");
-  const Outcome r = glint("render examples/spot_ball.glint --bit-depth 32 -o " +
-                      (d / "s.exr").string());
+  const Outcome r =
+      glint("render examples/spot_ball.glint --bit-depth 32 -o " + (d / "s.exr").string());
   ASSERT_EQ(r.code, 0) << r.err;
   ASSERT_EQ(glint("render examples/spot_ball.glint -o " + (d / "s.png").string()).code, 0);
   const FloatImage exr = io::read_image((d / "s.exr").string());

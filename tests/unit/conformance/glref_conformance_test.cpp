@@ -83,8 +83,7 @@ bool edge_tie(const render::VisibleFrame& f, int x, int y) {
   for (int k = 0; k < 3; ++k) {
     const int j = (k + 1) % 3;
     const double ex = X[j] - X[k], ey = Y[j] - Y[k], len = std::hypot(ex, ey);
-    if (len > 0 && std::abs(ex * (py - Y[k]) - ey * (px - X[k])) / len < kTieDistance)
-      return true;
+    if (len > 0 && std::abs(ex * (py - Y[k]) - ey * (px - X[k])) / len < kTieDistance) return true;
   }
   return false;
 }
@@ -187,10 +186,10 @@ TEST_P(GlrefConformance, MatchesOpenGL) {
     }
   const double total = double(w) * double(h);
   const double pct1 = 100.0 * double(within1) / total;
-  std::printf("[conformance] %-18s within 1/255: %8.4f%% of %zu px; non-silhouette within "
-              "2/255: %zu of %zu; max diff %d (non-silhouette %zu); edge ties over 2/255: %zu\n",
-              c.name, pct1, size_t(total), within2_interior, interior, worst, worst_interior,
-              ties);
+  std::printf(
+      "[conformance] %-18s within 1/255: %8.4f%% of %zu px; non-silhouette within "
+      "2/255: %zu of %zu; max diff %d (non-silhouette %zu); edge ties over 2/255: %zu\n",
+      c.name, pct1, size_t(total), within2_interior, interior, worst, worst_interior, ties);
   RecordProperty("within1_percent", std::to_string(pct1));
   EXPECT_GE(pct1, 99.9);
   EXPECT_EQ(within2_interior, interior);

@@ -200,8 +200,8 @@ TEST(VertexStage, NormalsPolicies) {
   // Uniform scale 2: the inverse transpose shrinks normals to length 1/2. `rescale` restores
   // unit length with one factor (GL_RESCALE_NORMAL), `none` leaves them as GL would.
   EXPECT_FLOAT_EQ(rescale_normal_factor(glm::scale(mat4(1.0f), vec3(2.0f))), 2.0f);
-  for (NormalsPolicy policy : {NormalsPolicy::normalize, NormalsPolicy::rescale,
-                               NormalsPolicy::none}) {
+  for (NormalsPolicy policy :
+       {NormalsPolicy::normalize, NormalsPolicy::rescale, NormalsPolicy::none}) {
     Scene s;
     Object o;
     o.mesh = std::make_shared<geom::Mesh>(geom::plane(1));
@@ -253,8 +253,7 @@ TEST(Barycentrics, PerspectiveCorrectCheckerboardOnATiltedPlane) {
       if (std::abs(bu - std::round(bu)) < 1e-4 || std::abs(bv - std::round(bv)) < 1e-4) continue;
       // glint: which of the plane's two triangles contains the point, then interpolate.
       for (uint32_t tri = 0; tri < 2; ++tri) {
-        const glm::dvec3 w = barycentrics(f, tri, pos, float(s.image.width),
-                                          float(s.image.height));
+        const glm::dvec3 w = barycentrics(f, tri, pos, float(s.image.width), float(s.image.height));
         if (w.x < -1e-9 || w.y < -1e-9 || w.z < -1e-9) continue;
         const uint32_t* idx = &f.indices[3 * tri];
         glm::dvec3 q(0.0);
