@@ -9,6 +9,8 @@
 //
 // Run from the repository root with ../shared beside it (bench/run_frame_bench.sh does).
 #include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
@@ -166,8 +168,37 @@ int main(int argc, char** argv) {
     std::printf("%-12s glint %8.1f ms   glref %8.1f ms   ratio %.3f\n", m.name, median(g),
                 median(r), median(g) / median(r));
   }
-  rusage u{};
-  getrusage(RUSAGE_SELF, &u);
-  std::printf("\nframe_bench peak RSS: %.1f MiB\n", double(u.ru_maxrss) / 1024.0);
+  // Peak memory of one 1080p frame at 4 samples per pixel (gouraud), in a fresh child process
+  // so that nothing above counts: the process's peak RSS against the buffers the frame holds.
+  std::fflush(stdout);
+  if (const pid_t pid = fork(); pid == 0) {
+    rusage before{};
+    getrusage(RUSAGE_SELF, &before);
+    glint::SourceManager sources;
+    glint::Diagnostics diags;
+    auto scene = glint::scene::load_scene(glint_dir + "bench.glint", {}, sources, diags);
+    if (!scene) _exit(1);
+    scene->image.samples = 4;
+    const glint::render::RenderResult r = glint::render::render(*scene, {});
+    rusage after{};
+    getrusage(RUSAGE_SELF, &after);
+    const auto mib = [](double b) { return b / (1024.0 * 1024.0); };
+    const auto& st = r.stats;
+    const size_t held = st.geometry_bytes + st.setup_bytes + st.visibility_bytes +
+                        st.shading_bytes + st.image_bytes;
+    std::printf("\nmemory, 1920x1080 at 4 samples/pixel (gouraud), one frame in a child process:\n"
+                "  buffers held: geometry %.1f + setup %.1f + visibility %.1f + shading %.1f + "
+                "image %.1f = %.1f MiB\n"
+                "  peak RSS %.1f MiB (%.1f MiB before loading the scene: libraries, OCIO/OIIO)\n",
+                mib(double(st.geometry_bytes)), mib(double(st.setup_bytes)),
+                mib(double(st.visibility_bytes)), mib(double(st.shading_bytes)),
+                mib(double(st.image_bytes)), mib(double(held)), double(after.ru_maxrss) / 1024.0,
+                double(before.ru_maxrss) / 1024.0);
+    std::fflush(stdout);
+    _exit(0);
+  } else if (pid > 0) {
+    int status = 0;
+    waitpid(pid, &status, 0);
+  }
   return 0;
 }

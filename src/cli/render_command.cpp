@@ -157,6 +157,8 @@ int run_render(const RenderArgs& args) {
   const auto t_setup = clock::now();
   render::RenderResult result = render::render(*scene, options);
   const auto t_render = clock::now();
+  // Writing needs only the image: give the visibility and setup buffers back first.
+  result.visible.reset();
 
   for (const OutputPlan& plan : plans) {
     io::WriteOptions w;
@@ -165,14 +167,15 @@ int run_render(const RenderArgs& args) {
                   {"glint:scene", args.scene},
                   {"glint:params", params_text(*scene)},
                   {"glint:ocio_config", pipeline.describe()}};
-    FloatImage img = result.image;
     if (plan.linear) {
       w.metadata.push_back({"glint:colorspace", pipeline.linear_source()});
+      io::write_image(plan.path, result.image, w);
     } else {
+      FloatImage img = result.image;
       plan.processor->apply(img);  // R, G, B only: alpha and debug layers stay as rendered
       w.metadata.push_back({"glint:output_transform", plan.processor->label()});
+      io::write_image(plan.path, img, w);
     }
-    io::write_image(plan.path, img, w);
     if (args.verbosity != Verbosity::quiet) std::printf("wrote %s\n", plan.path.c_str());
   }
   const auto t_write = clock::now();
@@ -195,9 +198,16 @@ int run_render(const RenderArgs& args) {
         "tiles %.1f ms\n",
         result.stats.vertex_ms, result.stats.setup_ms, result.stats.lighting_ms,
         result.stats.tiles_ms);
+    const auto mib = [](size_t b) { return double(b) / (1024.0 * 1024.0); };
+    const render::RenderStats& st = result.stats;
+    std::printf("frame buffers: geometry %.1f MiB, setup %.1f MiB, visibility %.1f MiB, "
+                "shading %.1f MiB, image %.1f MiB\n",
+                mib(st.geometry_bytes), mib(st.setup_bytes), mib(st.visibility_bytes),
+                mib(st.shading_bytes), mib(st.image_bytes));
     rusage usage{};
     getrusage(RUSAGE_SELF, &usage);
-    std::printf("peak memory: %.1f MiB\n", double(usage.ru_maxrss) / 1024.0);
+    std::printf("peak memory: %.1f MiB (whole process, image writing included)\n",
+                double(usage.ru_maxrss) / 1024.0);
   }
   return kExitOk;
 }

@@ -29,6 +29,13 @@ int tile_count_x(const FrameSetup& s) {
 int tile_count_y(const FrameSetup& s) {
   return s.tiles_y;
 }
+size_t setup_memory_bytes(const FrameSetup& s) {
+  size_t spill = 0;
+  for (const auto& v : s.spill) spill += v.capacity() * sizeof(TriSetup);
+  return s.vertices.size() * sizeof(WinVertex) + s.records.size() * sizeof(TriSetup) + spill +
+         s.bins.size() * sizeof(const TriSetup*) + s.tile_start.size() * sizeof(uint32_t);
+}
+
 size_t setup_triangle_count(const FrameSetup& s) {
   return s.triangle_count;
 }

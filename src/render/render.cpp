@@ -150,6 +150,17 @@ void render(const Scene& scene, const RenderOptions& options, RenderResult& resu
     });
     result.stats.triangles = frame->triangle_object.size();
     result.stats.triangles_rasterized = raster::setup_triangle_count(setup);
+    const VisibleFrame& f = *frame;
+    result.stats.geometry_bytes =
+        f.clip.size() * sizeof(vec4) + (f.eye_position.size() + f.eye_normal.size()) * sizeof(vec3) +
+        (f.indices.size() + f.triangle_object.size()) * sizeof(uint32_t);
+    result.stats.setup_bytes = raster::setup_memory_bytes(setup);
+    result.stats.visibility_bytes =
+        f.visibility.ids.size() * sizeof(uint32_t) + f.visibility.depth.size() * sizeof(float);
+    result.stats.shading_bytes = (state.vertex_front.size() + state.vertex_back.size() +
+                                  state.face_front.size() + state.face_back.size()) *
+                                 sizeof(vec3);
+    result.stats.image_bytes = result.image.pixels.size() * sizeof(float);
     result.stats.shaded = shaded;
     result.stats.covered_samples = covered;
     const auto t4 = clock::now();

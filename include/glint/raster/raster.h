@@ -70,6 +70,8 @@ int tile_count_y(const FrameSetup& s);
 // Triangles that survived clipping, culling and the "covers no sample position" test; a
 // triangle cut by the near or far plane counts once per piece of its clipped fan.
 size_t setup_triangle_count(const FrameSetup& s);
+// Bytes the setup holds (vertex scratch, triangle records, spill, bins), for memory reports.
+size_t setup_memory_bytes(const FrameSetup& s);
 
 // Rasterizes tile (tx, ty) into `out`, which must have been made with make_visibility() for the
 // same size and sample count (else glint::Error). First resets the tile to kEmptySample / depth

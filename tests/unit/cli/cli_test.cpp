@@ -13,6 +13,7 @@
 #include <sstream>
 #include <string>
 
+#include "glint/color/color_pipeline.h"
 #include "glint/io/image_writer.h"
 #include "glint/render/camera.h"
 
@@ -213,6 +214,71 @@ TEST(Cli, DebugLayersInExr) {
                   " --debug-light nolight")
                 .code,
             2);
+}
+
+// The issue's oracle: glint's 8-bit PNG equals oiiotool's display transform of glint's own
+// float EXR within 1/255, with glint's embedded config (serialized for oiiotool) and with the
+// ASWF CG config from ../shared (--ocio).
+void expect_png_matches_oiiotool(const std::string& config, const std::string& display,
+                                 const std::string& view, const fs::path& d) {
+  const std::string ocio = config.empty() ? "" : " --ocio '" + config + "'";
+  const std::string transform = " --display '" + display + "' --view '" + view + "'";
+  // Small, with HDR values (clamp off) so the tone-mapping views see more than [0, 1].
+  const std::string scene = (d / "hdr.glint").string();
+  write(scene, R"(glint 1
+image { size 160 120  background [0.02 0.03 0.05] }
+camera { position [0 1 4]  look_at [0 0 0] }
+lighting { clamp off }
+light key point { position [2 3 3]  diffuse [3 2.5 2]  specular [4 4 4] }
+light fill directional { direction [1 -0.2 -0.5]  diffuse [0.1 0.2 0.5] }
+object s { icosphere 3  material { diffuse [0.8 0.3 0.2]  specular [1 1 1]  shininess 30 }
+           shading phong }
+object f { plane 4  translate [0 -1 0]  scale 3  material { diffuse [0.5 0.5 0.5] }  shading gouraud }
+)");
+  ASSERT_EQ(glint("render " + scene + " --bit-depth 32 -o " + (d / "l.exr").string() + ocio).code,
+            0);
+  const Outcome r = glint("render " + scene + " -o " + (d / "l.png").string() + ocio + transform);
+  ASSERT_EQ(r.code, 0) << r.err;
+  std::string cfg = config;
+  if (cfg.empty()) {
+    cfg = (d / "embedded.ocio").string();
+    std::ofstream(cfg) << color::ColorPipeline::embedded().serialize();
+  }
+  const std::string source =
+      config.empty() ? color::ColorPipeline::embedded().linear_source() : "Linear Rec.709 (sRGB)";
+  const std::string cmd = "oiiotool --colorconfig '" + cfg + "' '" + (d / "l.exr").string() +
+                          "' --ch R,G,B --ociodisplay:from=\"" + source + "\" '" + display + "' '" +
+                          view + "' --iscolorspace sRGB -d uint8 -o '" +
+                          (d / "oracle.png").string() + "' 2>&1";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  const FloatImage a = io::read_image((d / "l.png").string());
+  const FloatImage b = io::read_image((d / "oracle.png").string());
+  ASSERT_EQ(a.width, b.width);
+  ASSERT_EQ(a.height, b.height);
+  int worst = 0;
+  size_t differing = 0;
+  for (int y = 0; y < a.height; ++y)
+    for (int x = 0; x < a.width; ++x)
+      for (int k = 0; k < 3; ++k) {
+        const int diff = int(std::lround(std::abs(a.pixel(x, y)[k] - b.pixel(x, y)[k]) * 255));
+        worst = std::max(worst, diff);
+        differing += diff != 0;
+      }
+  EXPECT_LE(worst, 1) << display << " / " << view;
+  std::printf("[oracle] %s / %s: max %d code(s), %zu samples differ\n", display.c_str(),
+              view.c_str(), worst, differing);
+}
+
+TEST(Cli, PngEqualsOiiotoolOnGlintsExr) {
+  if (std::system("oiiotool --version >/dev/null 2>&1") != 0) GTEST_SKIP() << "no oiiotool";
+  const fs::path d = scratch("oracle");
+  expect_png_matches_oiiotool("", "sRGB", "Standard", d);
+  expect_png_matches_oiiotool("", "sRGB", "ACES 1.0 - SDR Video", d);
+  const std::string cg =
+      std::string(GLINT_SHARED_DIR) + "/ocio/cg-config-v1.0.0_aces-v1.3_ocio-v2.1.ocio";
+  if (!fs::exists(cg)) GTEST_SKIP() << cg << " missing";
+  expect_png_matches_oiiotool(cg, "sRGB - Display", "ACES 1.0 - SDR Video", d);
+  expect_png_matches_oiiotool(cg, "sRGB - Display", "Un-tone-mapped", d);
 }
 
 // examples/spot_ball.glint end to end: the floor pixel straight below the image centre must
