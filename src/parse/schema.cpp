@@ -65,9 +65,10 @@ constexpr BlockSchema kMaterial{"material", kMaterialKeys};
 #undef GLINT_MATERIAL_KEYS
 
 constexpr std::array kHeightfieldKeys{
+    KeySpec{"height", 1, none, nullptr, "height \"EXPRESSION in x and z\""},
     KeySpec{"subdiv", 1, none, nullptr, "subdiv N"},
-    KeySpec{"amplitude", 1, none, nullptr, "amplitude NUMBER"},
-    KeySpec{"frequency", 1, none, nullptr, "frequency NUMBER"},
+    KeySpec{"image", 1, none, nullptr, "image \"PATH\""},
+    KeySpec{"scale", 1, none, nullptr, "scale NUMBER"},
 };
 constexpr BlockSchema kHeightfield{"heightfield", kHeightfieldKeys};
 
@@ -90,7 +91,8 @@ constexpr std::array kObjectKeys{
     KeySpec{"cone", 1, none, nullptr, "cone SEGMENTS"},
     KeySpec{"torus", 1, none, nullptr,
             "torus [MAJOR_SEGMENTS MINOR_SEGMENTS MAJOR_RADIUS MINOR_RADIUS]"},
-    KeySpec{"heightfield", 0, required, &kHeightfield, "heightfield { subdiv N ... }"},
+    KeySpec{"heightfield", 0, required, &kHeightfield,
+            "heightfield { height \"EXPR\" subdiv N | image \"PATH\" }"},
     KeySpec{"mesh", 0, required, &kMesh, "mesh { positions [...] indices [...] }"},
     KeySpec{"translate", 1, none, nullptr, "translate [X Y Z]", true},
     KeySpec{"rotate", 2, none, nullptr, "rotate ANGLE [X Y Z]", true},

@@ -3,16 +3,22 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <functional>
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
 #include <map>
 #include <string_view>
+#include <system_error>
 
+#include "glint/core/error.h"
 #include "glint/geom/primitives.h"
+#include "glint/io/image_writer.h"
 #include "glint/parse/parser.h"
+#include "glint/scene/expression.h"
 
 namespace glint::scene {
 
@@ -934,9 +940,47 @@ class Builder {
     return nullptr;
   }
 
+  // The location of bytes [offset, offset + length) of string value `v`'s text. Exact when
+  // the string is written where it is used, escapes included (the raw literal is re-read from
+  // the source); the whole value when its text came from a $parameter, whose use is all that
+  // `v.loc` knows.
+  FileLoc string_loc(const Value& v, size_t offset, size_t length) {
+    if (!v.loc.valid() || v.loc.file >= m_sources.file_count()) return v.loc;
+    std::string_view line = m_sources.line_text(v.loc.file, v.loc.line);
+    if (v.loc.column == 0 || v.loc.column > line.size()) return v.loc;
+    std::string_view raw = line.substr(v.loc.column - 1, v.loc.length);
+    if (raw.size() < 2 || raw.front() != '"') return v.loc;
+    std::string decoded;
+    std::vector<size_t> raw_at;  // raw index of decoded byte i; one more for the closing quote
+    size_t i = 1;
+    while (i < raw.size() && raw[i] != '"') {
+      raw_at.push_back(i);
+      if (raw[i] == '\\' && i + 1 < raw.size()) {
+        const char e = raw[i + 1];
+        decoded += e == 'n' ? '\n' : e == 't' ? '\t' : e;
+        i += 2;
+      } else {
+        decoded += raw[i++];
+      }
+    }
+    raw_at.push_back(i);
+    if (decoded != v.text) return v.loc;
+    const size_t first = raw_at[std::min(offset, decoded.size())];
+    const size_t last = raw_at[std::min(offset + length, decoded.size())];
+    FileLoc loc = v.loc;
+    loc.column += uint32_t(first);
+    loc.length = uint32_t(std::max<size_t>(last > first ? last - first : 1, 1));
+    return loc;
+  }
+
   std::shared_ptr<const geom::Mesh> heightfield_geometry(const Entry& g) {
+    const Entry* height_e = nullptr;
+    const Entry* image_e = nullptr;
+    const Entry* subdiv_e = nullptr;
+    const Entry* scale_e = nullptr;
+    std::optional<Value> height_v, image_v;
     std::optional<int> subdiv;
-    double amplitude = 1.0, frequency = 1.0;
+    double scale = 1.0;
     bool ok = true;
     for (const Entry& e : entries(g)) {
       auto v = value(e, 0);
@@ -945,31 +989,178 @@ class Builder {
         continue;
       }
       if (e.key == "subdiv") {
+        subdiv_e = &e;
         subdiv = integer(*v, "subdiv", 1, geom::kMaxGridSubdiv);
         ok = ok && subdiv.has_value();
-      } else if (e.key == "amplitude") {
-        auto a = number(*v, "amplitude");
-        ok = ok && a.has_value();
-        if (a) amplitude = *a;
-      } else if (e.key == "frequency") {
-        auto f = number(*v, "frequency");
-        ok = ok && f.has_value();
-        if (f) frequency = *f;
+      } else if (e.key == "scale") {
+        scale_e = &e;
+        auto n = number(*v, "scale");
+        ok = ok && n.has_value();
+        if (n) scale = *n;
+      } else if (e.key == "height" || e.key == "image") {
+        (e.key == "height" ? height_e : image_e) = &e;
+        auto s = string_value(*v, e.key);
+        if (s && s->empty()) {
+          m_diags.error(v->loc, fmt::format("\"{}\" must not be empty", e.key),
+                        e.key == "height" ? "write a formula in x and z, e.g. \"0.2*sin(3*x)\""
+                                          : "give the path of an image file");
+          s.reset();
+        }
+        ok = ok && s.has_value();
+        (e.key == "height" ? height_v : image_v) = v;
       }
     }
-    if (!subdiv) {
+    if (height_e && image_e) {
+      const Entry* second =
+          height_e->loc.line > image_e->loc.line || (height_e->loc.line == image_e->loc.line &&
+                                                     height_e->loc.column > image_e->loc.column)
+              ? height_e
+              : image_e;
+      const Entry* first = second == height_e ? image_e : height_e;
+      m_diags.error(second->loc, "heightfield has both \"height\" and \"image\"",
+                    "give one: an expression in x and z, or an image of heights");
+      m_diags.note(first->loc, fmt::format("\"{}\" given here", first->key));
+      return nullptr;
+    }
+    if (!height_e && !image_e) {
+      if (ok) {
+        m_diags.error(g.loc, "heightfield has no height or image",
+                      "add height \"EXPRESSION in x and z\" with subdiv N, or image \"PATH\"");
+      }
+      return nullptr;
+    }
+    if (image_e) {
+      if (subdiv_e) {
+        m_diags.error(subdiv_e->loc, "\"subdiv\" does not apply to image heightfields",
+                      "the grid is the image's: one vertex per pixel");
+        ok = false;
+      }
+      if (!ok) return nullptr;
+      return image_heightfield(*image_v, scale);
+    }
+    if (scale_e) {
+      m_diags.error(scale_e->loc, "\"scale\" applies only to image heightfields",
+                    "multiply the expression instead: height \"0.5*(...)\"");
+      ok = false;
+    }
+    if (!subdiv_e) {
       if (ok) {
         m_diags.error(g.loc, "heightfield has no subdiv", "add subdiv N (the grid is N x N)");
       }
       return nullptr;
     }
     if (!ok) return nullptr;
-    float a = float(amplitude), f = float(frequency);
-    int n = *subdiv;
-    return cached(fmt::format("heightfield {} {} {}", n, a, f), [&] {
-      return geom::heightfield(
-          n, [a, f](float x, float z) { return a * std::sin(f * x) * std::cos(f * z); });
+    return expression_heightfield(*height_v, *subdiv);
+  }
+
+  std::shared_ptr<const geom::Mesh> expression_heightfield(const Value& v, int n) {
+    std::vector<ExpressionError> errors;
+    std::optional<Expression> expr = Expression::parse(v.text, errors);
+    for (const ExpressionError& e : errors) {
+      m_diags.error(string_loc(v, e.offset, e.length), e.message, e.hint);
+    }
+    if (!expr) return nullptr;
+    const std::string key = fmt::format("heightfield {} {}", n, v.text);
+    if (auto it = m_mesh_cache.find(key); it != m_mesh_cache.end()) return it->second;
+    std::optional<std::pair<float, float>> bad_at;  // the first vertex without a finite height
+    double bad_value = 0.0;
+    geom::Mesh mesh = geom::heightfield(n, [&](float x, float z) {
+      const double y = expr->evaluate(x, z);
+      if (std::isfinite(float(y))) return float(y);
+      if (!bad_at) bad_at.emplace(x, z), bad_value = y;
+      return 0.0f;
     });
+    if (bad_at) {
+      m_diags.error(v.loc,
+                    fmt::format("height expression is {} at x = {}, z = {}",
+                                std::isnan(bad_value)      ? "not a number"
+                                : std::isfinite(bad_value) ? fmt::format("too large for a float "
+                                                                         "({})",
+                                                                         bad_value)
+                                : bad_value > 0            ? "infinite (+inf)"
+                                                           : "infinite (-inf)",
+                                bad_at->first, bad_at->second),
+                    "every grid vertex needs a finite height (watch log, sqrt, asin, acos of "
+                    "values out of their domain, and division by zero)");
+      return nullptr;
+    }
+    auto mesh_ptr = std::make_shared<const geom::Mesh>(std::move(mesh));
+    m_mesh_cache.emplace(key, mesh_ptr);
+    return mesh_ptr;
+  }
+
+  // Why `path` cannot be opened, in the operating system's words; empty when it can.
+  static std::string open_error(const std::string& path) {
+    std::error_code ec;
+    if (std::filesystem::is_directory(path, ec)) return "it is a directory";
+    std::FILE* f = std::fopen(path.c_str(), "rb");
+    if (!f) return std::error_code(errno, std::generic_category()).message();
+    std::fclose(f);
+    return {};
+  }
+
+  std::shared_ptr<const geom::Mesh> image_heightfield(const Value& v, double scale) {
+    namespace fs = std::filesystem;
+    const fs::path written(v.text);
+    const fs::path full = written.is_absolute()
+                              ? written
+                              : fs::path(m_sources.name(v.loc.file)).parent_path() / written;
+    const std::string path = full.lexically_normal().generic_string();
+    const std::string key = fmt::format("heightfield image {} {}", path, scale);
+    if (auto it = m_mesh_cache.find(key); it != m_mesh_cache.end()) return it->second;
+    constexpr const char* kPathHint = "image paths are relative to the scene file";
+    if (std::string why = open_error(path); !why.empty()) {
+      m_diags.error(v.loc, fmt::format("cannot read heightfield image \"{}\": {}", path, why),
+                    kPathHint);
+      return nullptr;
+    }
+    // io's messages start with `cannot read "PATH": `; keep only the reason after it.
+    auto reason = [&](const Error& e) {
+      std::string what = e.what();
+      const std::string prefix = fmt::format("cannot read \"{}\": ", path);
+      return what.rfind(prefix, 0) == 0 ? what.substr(prefix.size()) : what;
+    };
+    FloatImage img;
+    try {
+      const io::ImageFileInfo info = io::read_image_info(path);
+      if (info.width < 2 || info.height < 2 || info.width > kMaxHeightfieldImageSize ||
+          info.height > kMaxHeightfieldImageSize) {
+        m_diags.error(v.loc,
+                      fmt::format("heightfield image \"{}\" is {}x{} pixels; it must be between "
+                                  "2x2 and {}x{}",
+                                  path, info.width, info.height, kMaxHeightfieldImageSize,
+                                  kMaxHeightfieldImageSize),
+                      "one pixel is one grid vertex");
+        return nullptr;
+      }
+      img = io::read_image(path);
+    } catch (const Error& e) {
+      m_diags.error(v.loc, fmt::format("cannot read heightfield image \"{}\": {}", path, reason(e)),
+                    kPathHint);
+      return nullptr;
+    }
+    if (img.channels() < 1 || img.width < 2 || img.height < 2) {
+      m_diags.error(v.loc, fmt::format("heightfield image \"{}\" has no pixels", path));
+      return nullptr;
+    }
+    // Channel 0: R of an RGB(A) file, the grey value of a greyscale one.
+    std::vector<float> heights(size_t(img.width) * size_t(img.height));
+    for (int row = 0; row < img.height; ++row) {
+      for (int col = 0; col < img.width; ++col) {
+        const float h = float(double(img.pixel(col, row)[0]) * scale);
+        if (!std::isfinite(h)) {
+          m_diags.error(v.loc, fmt::format("heightfield image \"{}\" has a non-finite height at "
+                                           "pixel ({}, {})",
+                                           path, col, row));
+          return nullptr;
+        }
+        heights[size_t(row) * size_t(img.width) + size_t(col)] = h;
+      }
+    }
+    auto mesh =
+        std::make_shared<const geom::Mesh>(geom::heightfield(heights, img.width, img.height));
+    m_mesh_cache.emplace(key, mesh);
+    return mesh;
   }
 
   std::optional<std::vector<vec3>> vec3_list(const Value& v, std::string_view key) {

@@ -1,9 +1,12 @@
 // Turns a parsed document into the immutable Scene: checks every key's type, arity and range,
 // resolves parameters (with --set overrides) and material names, bakes transforms and
 // tessellates geometry through geom/. Reports every mistake it finds, not only the first.
-// Does not read files or parse text (parse/ does), apart from lexing override values.
+// Does not read scene files or parse scene text (parse/ does), apart from lexing override
+// values, parsing heightfield expressions (scene/expression.h) and reading heightfield images
+// (through io/).
 #pragma once
 
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -28,6 +31,11 @@ struct LoadOptions {
 // Largest image side accepted: keeps width * height * samples * channels far from overflow
 // and catches typos such as `size 80000 600`.
 inline constexpr int kMaxImageSize = 16384;
+// Largest heightfield image side: one vertex per pixel, so 4096² is 16M vertices and 33M
+// triangles (~1 GB of mesh), the same bound as a plane's grid.
+inline constexpr int kMaxHeightfieldImageSize = 4096;
+static_assert(int64_t(kMaxHeightfieldImageSize) * kMaxHeightfieldImageSize < (int64_t(1) << 32),
+              "heightfield vertex indices are uint32_t");
 // Largest user mesh accepted inline: bigger meshes belong in a glTF file.
 inline constexpr size_t kMaxInlineMeshVertices = size_t(1) << 22;
 

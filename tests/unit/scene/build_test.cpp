@@ -320,17 +320,17 @@ TEST(Build, IncludeIsRelativeToTheIncludingFile) {
 }
 
 TEST(Build, Geometries) {
-  auto l = load(R"(glint 1
+  auto l = load(R"glint(glint 1
 object a { icosphere 1 sphere_normals exact }
 object b { uv_sphere [8 4] }
 object c { cylinder 8 }
 object d { cone 8 }
 object e { torus [8 6 1 0.25] }
-object f { heightfield { subdiv 4 amplitude 0.5 frequency 2 } }
+object f { heightfield { subdiv 4  height "0.5*sin(2*x)*cos(2*z)" } }
 object g { mesh { positions [[0 0 0] [1 0 0] [0 1 0] [0 0 1]] indices [0 1 2  0 2 3]
                   weighting area crease 30deg } }
 object h { mesh { positions [[0 0 0] [1 0 0] [0 1 0]] indices [0 1 2] normals [[0 0 2] [0 0 1] [0 0 1]] } }
-)");
+)glint");
   ASSERT_TRUE(l->scene) << l->errors();
   const auto& o = l->scene->objects;
   ASSERT_EQ(o.size(), 8u);
