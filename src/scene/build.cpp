@@ -86,6 +86,31 @@ struct PendingMaterial {
   FileLoc loc;
 };
 
+// A parameter's value as the user would write it (for image metadata): 32, [0.1 0.2 0.3],
+// "a.png", phong. Numbers print in the shortest form that reads back to the same double.
+std::string value_text(const ast::Value& v) {
+  switch (v.kind) {
+    case ValueKind::number: {
+      std::string t = fmt::format("{}", v.number);
+      if (v.unit == ast::Unit::deg) t += "deg";
+      if (v.unit == ast::Unit::rad) t += "rad";
+      return t;
+    }
+    case ValueKind::string:
+      return fmt::format("\"{}\"", v.text);
+    case ValueKind::identifier:
+      return v.text;
+    case ValueKind::param_ref:
+      return fmt::format("${}", v.text);
+    case ValueKind::vector: {
+      std::vector<std::string> parts;
+      for (const ast::Value& e : v.elements) parts.push_back(value_text(e));
+      return fmt::format("[{}]", fmt::join(parts, " "));
+    }
+  }
+  return {};
+}
+
 class Builder {
  public:
   Builder(const ast::Document& doc, const LoadOptions& options, SourceManager& sources,
@@ -98,9 +123,7 @@ class Builder {
     parse_overrides();
     for (const Entry& e : m_doc.root.entries) top_level(e);
     resolve_materials();
-    for (const auto& [name, def] : m_params) {
-      if (def.value.kind == ValueKind::number) m_scene.params[name] = def.value.number;
-    }
+    for (const auto& [name, def] : m_params) m_scene.params[name] = value_text(def.value);
     if (m_diags.has_errors()) return std::nullopt;
     return std::move(m_scene);
   }

@@ -111,7 +111,8 @@ struct Scene {
   std::vector<Light> lights;
   std::vector<Object> objects;
   OutputSettings output;
-  std::map<std::string, double> params;  // resolved parameter values (after --set), for metadata
+  // Resolved parameter values (after --set) as text, e.g. "32" or "[1 0 0]", for metadata.
+  std::map<std::string, std::string> params;
 };
 
 }  // namespace glint

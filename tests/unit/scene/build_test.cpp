@@ -274,7 +274,10 @@ TEST(Build, ParamsAndOverrides) {
   expect_vec(a->scene->objects[0].front.diffuse, vec3(0.1f, 0.2f, 0.3f));
   expect_vec(a->scene->objects[0].front.specular, vec3(32, 1, 2));
   EXPECT_EQ(a->scene->output.path, "a.png");
-  EXPECT_EQ(a->scene->params, (std::map<std::string, double>{{"shininess", 32.0}}));
+  EXPECT_EQ(a->scene->params, (std::map<std::string, std::string>{{"both", "[32 1 2]"},
+                                                                  {"colour", "[0.1 0.2 0.3]"},
+                                                                  {"out", "\"a.png\""},
+                                                                  {"shininess", "32"}}));
 
   LoadOptions o;
   o.overrides = {{"shininess", "64"}, {"colour", "[1 1 0]"}, {"out", "\"b.tif\""}};
@@ -284,7 +287,9 @@ TEST(Build, ParamsAndOverrides) {
   expect_vec(b->scene->objects[0].front.diffuse, vec3(1, 1, 0));
   expect_vec(b->scene->objects[0].front.specular, vec3(64, 1, 2));  // later params see it
   EXPECT_EQ(b->scene->output.path, "b.tif");
-  EXPECT_EQ(b->scene->params.at("shininess"), 64.0);
+  EXPECT_EQ(b->scene->params.at("shininess"), "64");
+  EXPECT_EQ(b->scene->params.at("colour"), "[1 1 0]");
+  EXPECT_EQ(b->scene->params.at("both"), "[64 1 2]");
 }
 
 TEST(Build, OverrideErrors) {
