@@ -9,6 +9,7 @@
 #include <sstream>
 #include <utility>
 
+#include "glint/core/diagnostic.h"
 #include "glint/core/error.h"
 
 namespace OCIO = OCIO_NAMESPACE;
@@ -27,21 +28,6 @@ constexpr size_t kApplyChunkPixels = 4096;
 std::string lower(std::string s) {
   for (char& c : s) c = char(std::tolower(static_cast<unsigned char>(c)));
   return s;
-}
-
-size_t edit_distance(const std::string& a, const std::string& b) {
-  std::vector<size_t> row(b.size() + 1);
-  for (size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (size_t i = 1; i <= a.size(); ++i) {
-    size_t diag = row[0];
-    row[0] = i;
-    for (size_t j = 1; j <= b.size(); ++j) {
-      const size_t up = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (a[i - 1] == b[j - 1] ? 0 : 1)});
-      diag = up;
-    }
-  }
-  return row[b.size()];
 }
 
 // `unknown display "x" in <config>; did you mean "y"? valid displays: "a", "b"`

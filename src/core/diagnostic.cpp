@@ -198,9 +198,6 @@ std::string format_diagnostics(const Diagnostics& d, const SourceManager& source
   return out;
 }
 
-namespace {
-
-// Optimal string alignment distance (Levenshtein plus adjacent transpositions).
 size_t edit_distance(std::string_view a, std::string_view b) {
   std::vector<std::vector<size_t>> dp(a.size() + 1, std::vector<size_t>(b.size() + 1));
   for (size_t i = 0; i <= a.size(); ++i) dp[i][0] = i;
@@ -216,6 +213,8 @@ size_t edit_distance(std::string_view a, std::string_view b) {
   }
   return dp[a.size()][b.size()];
 }
+
+namespace {
 
 // Words longer than this are not compared: the quadratic table must stay small.
 constexpr size_t kMaxMatchLength = 64;

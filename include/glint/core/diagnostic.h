@@ -4,6 +4,7 @@
 
 #include <cstddef>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "glint/core/file_loc.h"
@@ -56,5 +57,8 @@ std::string format_diagnostics(const Diagnostics& d, const SourceManager& source
 
 // Closest candidate by edit distance, for "did you mean" hints; empty when none is close.
 std::string closest_match(const std::string& word, const std::vector<std::string>& candidates);
+
+// Optimal string alignment distance (Levenshtein plus adjacent transpositions).
+size_t edit_distance(std::string_view a, std::string_view b);
 
 }  // namespace glint
