@@ -33,25 +33,6 @@ std::string lower_extension(const std::string& path) {
   return e;
 }
 
-// Maps --bit-depth / the output block's bit_depth onto a pixel type for this file format;
-// nullopt when the format cannot store it.
-std::optional<io::PixelType> pixel_type(const std::string& path, int bits) {
-  const std::string ext = lower_extension(path);
-  if (bits == 0) return io::default_pixel_type(path);
-  if (ext == ".exr") {
-    if (bits == 16) return io::PixelType::half;
-    if (bits == 32) return io::PixelType::float32;
-    return std::nullopt;
-  }
-  if (ext == ".jpg" || ext == ".jpeg") {
-    if (bits == 8) return io::PixelType::uint8;
-    return std::nullopt;
-  }
-  if (bits == 8) return io::PixelType::uint8;
-  if (bits == 16) return io::PixelType::uint16;
-  return std::nullopt;
-}
-
 std::string params_text(const Scene& s) {
   std::string out;
   for (const auto& [name, value] : s.params) {
@@ -132,7 +113,7 @@ int run_render(const RenderArgs& args) {
                          "use .png, .exr, .tif, .tiff, .jpg or .jpeg");
     OutputPlan plan;
     plan.path = p;
-    const auto type = pixel_type(p, bits);
+    const auto type = io::pixel_type_for_bits(p, bits);
     if (!type)
       return usage_error(fmt::format("cannot write {}-bit \"{}\"", bits, p),
                          "PNG and TIFF take 8 or 16 bits, JPEG 8, EXR 16 (half) or 32 (float)");
@@ -200,10 +181,11 @@ int run_render(const RenderArgs& args) {
         result.stats.tiles_ms);
     const auto mib = [](size_t b) { return double(b) / (1024.0 * 1024.0); };
     const render::RenderStats& st = result.stats;
-    std::printf("frame buffers: geometry %.1f MiB, setup %.1f MiB, visibility %.1f MiB, "
-                "shading %.1f MiB, image %.1f MiB\n",
-                mib(st.geometry_bytes), mib(st.setup_bytes), mib(st.visibility_bytes),
-                mib(st.shading_bytes), mib(st.image_bytes));
+    std::printf(
+        "frame buffers: geometry %.1f MiB, setup %.1f MiB, visibility %.1f MiB, "
+        "shading %.1f MiB, image %.1f MiB\n",
+        mib(st.geometry_bytes), mib(st.setup_bytes), mib(st.visibility_bytes),
+        mib(st.shading_bytes), mib(st.image_bytes));
     rusage usage{};
     getrusage(RUSAGE_SELF, &usage);
     std::printf("peak memory: %.1f MiB (whole process, image writing included)\n",

@@ -230,6 +230,32 @@ bool is_supported_extension(const std::string& path) {
   return format_of(path) != Format::unknown;
 }
 
+std::vector<int> supported_bit_depths(const std::string& path) {
+  switch (format_of(path)) {
+    case Format::exr:
+      return {16, 32};
+    case Format::png:
+    case Format::tiff:
+      return {8, 16};
+    case Format::jpeg:
+      return {8};
+    case Format::unknown:
+      break;
+  }
+  return {};
+}
+
+std::optional<PixelType> pixel_type_for_bits(const std::string& path, int bits) {
+  const Format f = format_of(path);
+  if (f == Format::unknown) return std::nullopt;
+  if (bits == 0) return default_pixel_type(path);
+  const PixelType t = f == Format::exr ? (bits == 16 ? PixelType::half : PixelType::float32)
+                                       : (bits == 8 ? PixelType::uint8 : PixelType::uint16);
+  const std::vector<int> depths = supported_bit_depths(path);
+  if (std::find(depths.begin(), depths.end(), bits) == depths.end()) return std::nullopt;
+  return t;
+}
+
 PixelType default_pixel_type(const std::string& path) {
   switch (format_of(path)) {
     case Format::exr:

@@ -1349,18 +1349,12 @@ class Builder {
     } else if (view && !display) {
       m_diags.error(view->loc, "\"view\" needs a \"display\"", "add display \"NAME\"");
     }
-    std::string ext =
-        std::filesystem::path(out.path.empty() ? "x.png" : out.path).extension().string();
+    const std::string path = out.path.empty() ? "x.png" : out.path;
+    std::string ext = std::filesystem::path(path).extension().string();
     std::transform(ext.begin(), ext.end(), ext.begin(),
                    [](unsigned char c) { return char(std::tolower(c)); });
-    std::vector<int> depths;
-    if (ext == ".png" || ext == ".tif" || ext == ".tiff") {
-      depths = {8, 16};
-    } else if (ext == ".exr") {
-      depths = {16, 32};
-    } else if (ext == ".jpg" || ext == ".jpeg") {
-      depths = {8};
-    } else {
+    const std::vector<int> depths = io::supported_bit_depths(path);
+    if (depths.empty()) {
       m_diags.error(file ? file->values[0].loc : block.loc,
                     fmt::format("unsupported output format \"{}\"", ext),
                     "glint writes .png, .tif, .exr and .jpg files");

@@ -5,6 +5,7 @@
 // as given.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -26,6 +27,12 @@ struct WriteOptions {
 PixelType default_pixel_type(const std::string& path);
 // png, exr, tif, tiff, jpg, jpeg, in any case.
 bool is_supported_extension(const std::string& path);
+// The bit depths a file of this extension stores, ascending: PNG and TIFF 8 and 16, JPEG 8,
+// EXR 16 (half) and 32 (float); empty for an unsupported extension.
+std::vector<int> supported_bit_depths(const std::string& path);
+// The pixel type that stores `bits` (0: the format's default) in a file of this extension,
+// or nullopt when the format cannot store it.
+std::optional<PixelType> pixel_type_for_bits(const std::string& path, int bits);
 // "uint8", "uint16", "half", "float"
 const char* to_string(PixelType type);
 

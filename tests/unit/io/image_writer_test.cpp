@@ -132,6 +132,22 @@ TEST(IoExtensions, SupportedAndDefaults) {
   EXPECT_THROW(default_pixel_type("a.bmp"), glint::Error);
 }
 
+TEST(IoExtensions, BitDepthsPerFormat) {
+  EXPECT_EQ(supported_bit_depths("a.png"), (std::vector<int>{8, 16}));
+  EXPECT_EQ(supported_bit_depths("a.TIFF"), (std::vector<int>{8, 16}));
+  EXPECT_EQ(supported_bit_depths("a.jpeg"), (std::vector<int>{8}));
+  EXPECT_EQ(supported_bit_depths("a.exr"), (std::vector<int>{16, 32}));
+  EXPECT_TRUE(supported_bit_depths("a.bmp").empty());
+  EXPECT_EQ(pixel_type_for_bits("a.png", 0), PixelType::uint8);
+  EXPECT_EQ(pixel_type_for_bits("a.png", 16), PixelType::uint16);
+  EXPECT_EQ(pixel_type_for_bits("a.exr", 0), PixelType::half);
+  EXPECT_EQ(pixel_type_for_bits("a.exr", 32), PixelType::float32);
+  EXPECT_EQ(pixel_type_for_bits("a.exr", 8), std::nullopt);
+  EXPECT_EQ(pixel_type_for_bits("a.jpg", 16), std::nullopt);
+  EXPECT_EQ(pixel_type_for_bits("a.png", 32), std::nullopt);
+  EXPECT_EQ(pixel_type_for_bits("a.bmp", 8), std::nullopt);
+}
+
 TEST_F(IoTest, UnsupportedExtensionIsAnError) {
   try {
     write_image(path("x.bmp"), rgb_row({0.5f}), {PixelType::uint8, {}});
