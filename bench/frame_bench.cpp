@@ -186,14 +186,15 @@ int main(int argc, char** argv) {
     const auto& st = r.stats;
     const size_t held = st.geometry_bytes + st.setup_bytes + st.visibility_bytes +
                         st.shading_bytes + st.image_bytes;
-    std::printf("\nmemory, 1920x1080 at 4 samples/pixel (gouraud), one frame in a child process:\n"
-                "  buffers held: geometry %.1f + setup %.1f + visibility %.1f + shading %.1f + "
-                "image %.1f = %.1f MiB\n"
-                "  peak RSS %.1f MiB (%.1f MiB before loading the scene: libraries, OCIO/OIIO)\n",
-                mib(double(st.geometry_bytes)), mib(double(st.setup_bytes)),
-                mib(double(st.visibility_bytes)), mib(double(st.shading_bytes)),
-                mib(double(st.image_bytes)), mib(double(held)), double(after.ru_maxrss) / 1024.0,
-                double(before.ru_maxrss) / 1024.0);
+    std::printf(
+        "\nmemory, 1920x1080 at 4 samples/pixel (gouraud), one frame in a child process:\n"
+        "  buffers held: geometry %.1f + setup %.1f + visibility %.1f + shading %.1f + "
+        "image %.1f = %.1f MiB\n"
+        "  peak RSS %.1f MiB (%.1f MiB before loading the scene: libraries, OCIO/OIIO)\n",
+        mib(double(st.geometry_bytes)), mib(double(st.setup_bytes)),
+        mib(double(st.visibility_bytes)), mib(double(st.shading_bytes)),
+        mib(double(st.image_bytes)), mib(double(held)), double(after.ru_maxrss) / 1024.0,
+        double(before.ru_maxrss) / 1024.0);
     std::fflush(stdout);
     _exit(0);
   } else if (pid > 0) {

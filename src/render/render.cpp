@@ -151,9 +151,9 @@ void render(const Scene& scene, const RenderOptions& options, RenderResult& resu
     result.stats.triangles = frame->triangle_object.size();
     result.stats.triangles_rasterized = raster::setup_triangle_count(setup);
     const VisibleFrame& f = *frame;
-    result.stats.geometry_bytes =
-        f.clip.size() * sizeof(vec4) + (f.eye_position.size() + f.eye_normal.size()) * sizeof(vec3) +
-        (f.indices.size() + f.triangle_object.size()) * sizeof(uint32_t);
+    result.stats.geometry_bytes = f.clip.size() * sizeof(vec4) +
+                                  (f.eye_position.size() + f.eye_normal.size()) * sizeof(vec3) +
+                                  (f.indices.size() + f.triangle_object.size()) * sizeof(uint32_t);
     result.stats.setup_bytes = raster::setup_memory_bytes(setup);
     result.stats.visibility_bytes =
         f.visibility.ids.size() * sizeof(uint32_t) + f.visibility.depth.size() * sizeof(float);
