@@ -1,4 +1,5 @@
 #include <cstdio>
+#include <cstdlib>
 
 #include "cli/commands.h"
 #include "cli/scene_loading.h"
@@ -8,10 +9,13 @@ namespace glint::cli {
 int run_check(const CheckArgs& args) {
   std::vector<scene::ParamOverride> overrides;
   if (!parse_sets(args.sets, overrides)) return kExitScene;
+  const char* env = std::getenv("OCIO");
+  const color::ColorPipeline pipeline = color::ColorPipeline::open(args.ocio, env ? env : "");
   int bad = 0;
   for (const std::string& path : args.scenes) {
     SourceManager sources;
-    if (load_and_report(path, overrides, sources)) {
+    const std::optional<Scene> scene = load_and_report(path, overrides, sources);
+    if (scene && check_output_names(*scene, pipeline, sources)) {
       if (args.verbosity != Verbosity::quiet) std::printf("%s: ok\n", path.c_str());
     } else {
       ++bad;

@@ -29,6 +29,7 @@ struct RenderArgs {
 struct CheckArgs {
   std::vector<std::string> scenes;
   std::vector<std::string> sets;
+  std::string ocio;
   Verbosity verbosity = Verbosity::normal;
 };
 

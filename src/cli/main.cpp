@@ -1,5 +1,10 @@
 // glint's command line: parses flags with CLI11 and dispatches to the subcommands.
+#include <tbb/global_control.h>
+#include <tbb/info.h>
 #include <CLI/CLI.hpp>
+
+#include <algorithm>
+#include <new>
 
 #include <cstdio>
 #include <exception>
@@ -53,6 +58,11 @@ int main(int argc, char** argv) {
   check->add_option("scenes", c.scenes, "Scene files")->required();
   check->add_option("--set", c.sets, "Override a scene parameter: NAME=VALUE (may repeat)")
       ->type_name("NAME=VALUE");
+  check
+      ->add_option("--ocio", c.ocio,
+                   "OpenColorIO config to check output names against (default: $OCIO, else "
+                   "built-in)")
+      ->type_name("CONFIG");
   auto* cq = check->add_flag("-q,--quiet")->description("Print only errors");
 
   try {
@@ -69,10 +79,20 @@ int main(int argc, char** argv) {
     if (*render) {
       r.verbosity = *rq ? Verbosity::quiet : *rv ? Verbosity::verbose : Verbosity::normal;
       if (!r.debug_light.empty()) r.debug_layers = true;
+      // oneTBB caps workers at the core count and warns about larger requests; --threads N
+      // asks for N, and the image is the same at any N, so allow it quietly.
+      const tbb::global_control workers(
+          tbb::global_control::max_allowed_parallelism,
+          size_t(std::max(r.threads, tbb::info::default_concurrency())));
       return run_render(r);
     }
     c.verbosity = *cq ? Verbosity::quiet : Verbosity::normal;
     return run_check(c);
+  } catch (const std::bad_alloc&) {
+    std::fprintf(stderr,
+                 "glint: error: out of memory: the scene needs more memory than this machine "
+                 "has\nhint: lower the image size, the samples per pixel or the tessellation\n");
+    return kExitRuntime;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "glint: error: %s\n", e.what());
     return kExitRuntime;

@@ -97,6 +97,10 @@ int run_render(const RenderArgs& args) {
     const char* env = std::getenv("OCIO");
     return color::ColorPipeline::open(args.ocio, env ? env : "");
   }();
+  // Names from the scene's output block are scene errors, reported at the block.
+  if (args.display.empty() && args.colorspace.empty() &&
+      !check_output_names(*scene, pipeline, sources))
+    return kExitScene;
   const bool cli_display = !args.display.empty();
   const bool cli_colorspace = !args.colorspace.empty();
   color::OutputTransform display_transform;  // PNG/TIFF/JPEG
@@ -111,6 +115,13 @@ int run_render(const RenderArgs& args) {
     if (!io::is_supported_extension(p))
       return usage_error(fmt::format("cannot write \"{}\": unknown image format", p),
                          "use .png, .exr, .tif, .tiff, .jpg or .jpeg");
+    // The directory must exist before the render starts, not after it has taken minutes.
+    const fs::path dir = fs::path(p).parent_path();
+    if (!dir.empty() && !fs::is_directory(dir)) {
+      std::fprintf(stderr, "glint: error: cannot write \"%s\": no directory \"%s\"\n", p.c_str(),
+                   dir.string().c_str());
+      return kExitRuntime;
+    }
     OutputPlan plan;
     plan.path = p;
     const auto type = io::pixel_type_for_bits(p, bits);

@@ -2,6 +2,8 @@
 
 #include <cstdio>
 
+#include "glint/core/error.h"
+
 namespace glint::cli {
 
 bool parse_sets(const std::vector<std::string>& sets, std::vector<scene::ParamOverride>& out) {
@@ -32,6 +34,22 @@ std::optional<Scene> load_and_report(const std::string& path,
   }
   if (diags.has_errors()) return std::nullopt;
   return s;
+}
+
+bool check_output_names(const Scene& scene, const color::ColorPipeline& pipeline,
+                        const SourceManager& sources) {
+  const OutputSettings& o = scene.output;
+  if (o.colorspace.empty() && o.display.empty() && o.view.empty()) return true;
+  try {
+    pipeline.processor({o.colorspace, o.display, o.view});
+    return true;
+  } catch (const Error& e) {
+    Diagnostics diags;
+    diags.error(o.loc, e.what());
+    const std::string text = format_diagnostics(diags, sources);
+    std::fwrite(text.data(), 1, text.size(), stderr);
+    return false;
+  }
 }
 
 }  // namespace glint::cli

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "glint/color/color_pipeline.h"
 #include "glint/core/diagnostic.h"
 #include "glint/core/source_manager.h"
 #include "glint/scene/load.h"
@@ -20,5 +21,10 @@ bool parse_sets(const std::vector<std::string>& sets, std::vector<scene::ParamOv
 std::optional<Scene> load_and_report(const std::string& path,
                                      const std::vector<scene::ParamOverride>& overrides,
                                      SourceManager& sources);
+
+// Validates the colour space or display/view named in the scene's output block against
+// `pipeline`; prints a located error (at the output block) and returns false if one is unknown.
+bool check_output_names(const Scene& scene, const color::ColorPipeline& pipeline,
+                        const SourceManager& sources);
 
 }  // namespace glint::cli

@@ -1,5 +1,7 @@
 #include "glint/core/source_manager.h"
 
+#include <fmt/format.h>
+
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
@@ -22,10 +24,25 @@ uint32_t SourceManager::add(std::string name, std::string text, FileLoc included
 }
 
 std::optional<uint32_t> SourceManager::load(const std::string& path, FileLoc included_from,
-                                            std::string& error) {
+                                            size_t max_bytes, std::string& error) {
+  namespace fs = std::filesystem;
   std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) {
+  const fs::file_status st = fs::status(path, ec);
+  if (ec) {
+    error = ec.value() == ENOENT ? std::strerror(ENOENT) : ec.message();
+    return std::nullopt;
+  }
+  if (fs::is_directory(st)) {
     error = std::strerror(EISDIR);
+    return std::nullopt;
+  }
+  if (!fs::is_regular_file(st)) {
+    error = "not a regular file";
+    return std::nullopt;
+  }
+  const uintmax_t size = fs::file_size(path, ec);
+  if (!ec && size > max_bytes) {
+    error = fmt::format("file is too large ({} bytes; the limit is {} MiB)", size, max_bytes >> 20);
     return std::nullopt;
   }
   errno = 0;
@@ -34,13 +51,19 @@ std::optional<uint32_t> SourceManager::load(const std::string& path, FileLoc inc
     error = errno != 0 ? std::strerror(errno) : "cannot open file";
     return std::nullopt;
   }
-  std::ostringstream buf;
-  buf << in.rdbuf();
+  // Read at most one byte past the limit: a file that grows while it is read is still caught.
+  std::string text(std::min<uintmax_t>(ec ? max_bytes + 1 : size, max_bytes + 1), '\0');
+  in.read(text.data(), std::streamsize(text.size()));
   if (in.bad()) {
     error = errno != 0 ? std::strerror(errno) : "read error";
     return std::nullopt;
   }
-  return add(path, std::move(buf).str(), included_from);
+  text.resize(size_t(in.gcount()));
+  if (text.size() > max_bytes) {
+    error = fmt::format("file is too large (more than {} MiB)", max_bytes >> 20);
+    return std::nullopt;
+  }
+  return add(path, std::move(text), included_from);
 }
 
 std::string_view SourceManager::line_text(uint32_t file, uint32_t line) const {

@@ -410,7 +410,7 @@ std::vector<Token> lex(uint32_t file, const SourceManager& sources, Diagnostics&
     diags.error(FileLoc{file, 1, 1, 1},
                 fmt::format("file is too large ({} bytes; the limit is {} MiB)", text.size(),
                             kMaxSourceBytes >> 20),
-                "put large meshes in a glTF file");
+                "split the scene with include, or use a coarser mesh");
     Token eof;
     eof.loc = FileLoc{file, 1, 1, 1};
     return {eof};

@@ -448,7 +448,7 @@ class FileParser {
       f = from.file;
     }
     std::string error;
-    std::optional<uint32_t> id = m_sources.load(display, include_loc, error);
+    std::optional<uint32_t> id = m_sources.load(display, include_loc, kMaxSourceBytes, error);
     if (!id) {
       m_diags.error(path_tok.loc,
                     fmt::format("cannot read included file \"{}\": {}", display, error),

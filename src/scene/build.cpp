@@ -463,6 +463,23 @@ class Builder {
         if (auto v = value(e, 0)) set(rgb(*v, "background"), im.background);
       }
     }
+    const uint64_t samples = uint64_t(im.width) * uint64_t(im.height) * uint64_t(im.samples);
+    if (samples > kMaxFrameSamples)
+      m_diags.error(block.loc,
+                    fmt::format("the image needs {}x{}x{} = {} samples; the limit is {} "
+                                "(8 bytes each for visibility alone)",
+                                im.width, im.height, im.samples, samples, kMaxFrameSamples),
+                    "lower the size or the samples per pixel");
+  }
+
+  // False (with an error at `at`) when a procedural mesh of `triangles` is over the budget.
+  bool mesh_budget(const Value& at, std::string_view key, uint64_t triangles) {
+    if (triangles <= kMaxMeshTriangles) return true;
+    m_diags.error(at.loc,
+                  fmt::format("\"{}\" would make {} triangles; one mesh may have at most {}", key,
+                              triangles, kMaxMeshTriangles),
+                  "use a coarser tessellation");
+    return false;
   }
 
   void camera(const Entry& block) {
@@ -845,6 +862,17 @@ class Builder {
       }
     }
     if (geometry && m_diags.error_count() == errors_before) o.mesh = make_geometry(*geometry, sn);
+    if (o.mesh) {
+      m_frame_triangles += o.mesh->triangle_count();
+      if (m_frame_triangles > kMaxFrameTriangles && !m_reported_frame_budget) {
+        m_reported_frame_budget = true;
+        m_diags.error(geometry->loc,
+                      fmt::format("with this object the scene has {} triangles; a frame may "
+                                  "have at most {}",
+                                  m_frame_triangles, kMaxFrameTriangles),
+                      "use fewer or coarser objects");
+      }
+    }
     if (pending) m_pending.push_back(*pending);
     m_scene.objects.push_back(std::move(o));
   }
@@ -927,6 +955,8 @@ class Builder {
       auto n = integer(*v, g.key, 1, kMaxGridSubdiv);
       if (!n) return nullptr;
       bool is_plane = g.key == "plane";
+      if (!mesh_budget(*v, g.key, uint64_t(is_plane ? 2 : 12) * uint64_t(*n) * uint64_t(*n)))
+        return nullptr;
       return cached(fmt::format("{} {}", g.key, *n),
                     [&] { return is_plane ? plane(*n) : cube(*n); });
     }
@@ -944,7 +974,8 @@ class Builder {
       }
       auto s = integer(v->elements[0], "uv_sphere", 3, kMaxRadialSegments);
       auto r = integer(v->elements[1], "uv_sphere", 2, kMaxRadialSegments);
-      if (!s || !r) return nullptr;
+      if (!s || !r || !mesh_budget(*v, "uv_sphere", 2 * uint64_t(*s) * uint64_t(*r)))
+        return nullptr;
       return cached(fmt::format("uv_sphere {} {}", *s, *r), [&] { return uv_sphere(*s, *r); });
     }
     if (g.key == "torus") {
@@ -956,7 +987,8 @@ class Builder {
       auto ns = integer(v->elements[1], "torus", 3, kMaxRadialSegments);
       auto mr = positive(v->elements[2], "torus");
       auto nr = positive(v->elements[3], "torus");
-      if (!ms || !ns || !mr || !nr) return nullptr;
+      if (!ms || !ns || !mr || !nr || !mesh_budget(*v, "torus", 2 * uint64_t(*ms) * uint64_t(*ns)))
+        return nullptr;
       return cached(fmt::format("torus {} {} {} {}", *ms, *ns, *mr, *nr),
                     [&] { return torus(*ms, *ns, float(*mr), float(*nr)); });
     }
@@ -1194,7 +1226,7 @@ class Builder {
     if (v.elements.size() > kMaxInlineMeshVertices) {
       m_diags.error(v.loc,
                     fmt::format("\"{}\" has more than {} entries", key, kMaxInlineMeshVertices),
-                    "put large meshes in a glTF file");
+                    "split the scene with include, or use a coarser mesh");
       return std::nullopt;
     }
     std::vector<vec3> out;
@@ -1388,6 +1420,8 @@ class Builder {
   std::map<std::string, MaterialDef> m_materials;
   std::vector<PendingMaterial> m_pending;
   std::map<std::string, std::shared_ptr<const geom::Mesh>> m_mesh_cache;
+  uint64_t m_frame_triangles = 0;
+  bool m_reported_frame_budget = false;
 };
 
 }  // namespace

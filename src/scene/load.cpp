@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include "glint/parse/lexer.h"
 #include "glint/parse/parser.h"
 
 namespace glint::scene {
@@ -21,7 +22,7 @@ std::optional<Scene> parse_and_build(uint32_t file, const LoadOptions& options,
 std::optional<Scene> load_scene(const std::string& path, const LoadOptions& options,
                                 SourceManager& sources, Diagnostics& diags) {
   std::string error;
-  std::optional<uint32_t> file = sources.load(path, kNoLoc, error);
+  std::optional<uint32_t> file = sources.load(path, kNoLoc, parse::kMaxSourceBytes, error);
   if (!file) {
     diags.error(kNoLoc, fmt::format("cannot read scene file \"{}\": {}", path, error));
     return std::nullopt;

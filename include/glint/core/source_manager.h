@@ -18,8 +18,11 @@ class SourceManager {
   // `included_from` is the location of the `include` directive, or kNoLoc.
   uint32_t add(std::string name, std::string text, FileLoc included_from = kNoLoc);
 
-  // Reads a file; returns nullopt with `error` set (strerror text) when it cannot be read.
-  std::optional<uint32_t> load(const std::string& path, FileLoc included_from, std::string& error);
+  // Reads a regular file of at most `max_bytes`; returns nullopt with `error` set (strerror
+  // text, "not a regular file", or the size) when it cannot be read. Devices, FIFOs and
+  // directories are refused before they are opened, so /dev/zero or a pipe cannot hang it.
+  std::optional<uint32_t> load(const std::string& path, FileLoc included_from, size_t max_bytes,
+                               std::string& error);
 
   const std::string& name(uint32_t file) const { return m_files[file].name; }
   std::string_view text(uint32_t file) const { return m_files[file].text; }

@@ -14,9 +14,9 @@
 
 namespace glint::parse {
 
-// Larger sources are refused: FileLoc columns and offsets are 32-bit, and no hand-written
-// scene comes near this (meshes of millions of triangles belong in glTF).
-inline constexpr size_t kMaxSourceBytes = size_t(256) << 20;
+// Larger sources are refused before they are read: parsing keeps about 120 bytes per source
+// byte and ~2 s per MiB, and no hand-written scene comes near 16 MiB.
+inline constexpr size_t kMaxSourceBytes = size_t(16) << 20;
 
 // Tokens of `file` from byte `begin` on, always ending with one TokenKind::eof token.
 std::vector<Token> lex(uint32_t file, const SourceManager& sources, Diagnostics& diags,

@@ -36,6 +36,14 @@ inline constexpr int kMaxImageSize = 16384;
 inline constexpr int kMaxHeightfieldImageSize = 4096;
 static_assert(int64_t(kMaxHeightfieldImageSize) * kMaxHeightfieldImageSize < (int64_t(1) << 32),
               "heightfield vertex indices are uint32_t");
+// Memory budget of one frame, checked before anything is tessellated or rendered (a scene
+// that passes `glint check` must not run out of memory on a 24 GB machine):
+// samples per frame (8 bytes of visibility each: 16384² at 1 sample, 4096² at 16 is 2 GiB),
+inline constexpr uint64_t kMaxFrameSamples = uint64_t(1) << 28;
+// triangles of one procedural mesh (a plane 4096 is exactly this; ~100 bytes each to render),
+inline constexpr uint64_t kMaxMeshTriangles = uint64_t(1) << 25;
+// and triangles of all objects together (instances of one mesh count each time).
+inline constexpr uint64_t kMaxFrameTriangles = uint64_t(1) << 27;
 // Largest user mesh accepted inline: bigger meshes belong in a glTF file.
 inline constexpr size_t kMaxInlineMeshVertices = size_t(1) << 22;
 

@@ -1,6 +1,7 @@
 #include "glint/core/source_manager.h"
 
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 
 #include <filesystem>
 #include <fstream>
@@ -37,16 +38,36 @@ TEST(SourceManager, LoadsFilesAndReportsErrors) {
   { std::ofstream(path) << "glint 1\nimage { }\n"; }
   SourceManager sm;
   std::string error;
-  auto id = sm.load(path.string(), kNoLoc, error);
+  auto id = sm.load(path.string(), kNoLoc, 1024, error);
   ASSERT_TRUE(id);
   EXPECT_EQ(sm.text(*id), "glint 1\nimage { }\n");
   EXPECT_EQ(sm.line_text(*id, 2), "image { }");
   std::filesystem::remove(path);
 
-  EXPECT_FALSE(sm.load("/nonexistent/dir/x.glint", kNoLoc, error));
+  EXPECT_FALSE(sm.load("/nonexistent/dir/x.glint", kNoLoc, 1024, error));
   EXPECT_EQ(error, "No such file or directory");
-  EXPECT_FALSE(sm.load(std::filesystem::temp_directory_path().string(), kNoLoc, error));
+  EXPECT_FALSE(sm.load(std::filesystem::temp_directory_path().string(), kNoLoc, 1024, error));
   EXPECT_EQ(error, "Is a directory");
+}
+
+TEST(SourceManager, RefusesDevicesPipesAndLargeFiles) {
+  // /dev/zero never ends and a FIFO blocks: both are refused before they are opened.
+  SourceManager sm;
+  std::string error;
+  EXPECT_FALSE(sm.load("/dev/zero", kNoLoc, 1024, error));
+  EXPECT_EQ(error, "not a regular file");
+  const auto fifo = std::filesystem::temp_directory_path() / "glint_sm_test.fifo";
+  std::filesystem::remove(fifo);
+  ASSERT_EQ(mkfifo(fifo.c_str(), 0600), 0);
+  EXPECT_FALSE(sm.load(fifo.string(), kNoLoc, 1024, error));
+  EXPECT_EQ(error, "not a regular file");
+  std::filesystem::remove(fifo);
+  const auto big = std::filesystem::temp_directory_path() / "glint_sm_big.glint";
+  { std::ofstream(big) << std::string(1025, 'x'); }
+  EXPECT_FALSE(sm.load(big.string(), kNoLoc, 1024, error));
+  EXPECT_EQ(error, "file is too large (1025 bytes; the limit is 0 MiB)");
+  std::filesystem::remove(big);
+  EXPECT_EQ(sm.file_count(), 0u);
 }
 
 }  // namespace
