@@ -10,6 +10,7 @@
 #include <functional>
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/type_ptr.hpp>
+#include <limits>
 #include <map>
 #include <string_view>
 #include <system_error>
@@ -249,7 +250,16 @@ class Builder {
                     "remove the unit suffix");
       return std::nullopt;
     }
+    if (!fits_float(v, key)) return std::nullopt;
     return v.number;
+  }
+
+  // The scene is float (as GL is): a number beyond float's range would become infinity.
+  bool fits_float(const Value& v, std::string_view key) {
+    if (std::abs(v.number) <= double(std::numeric_limits<float>::max())) return true;
+    m_diags.error(v.loc, fmt::format("\"{}\" is too large for a float: {}", key, fmt_num(v.number)),
+                  "numbers must lie within ±3.4e38");
+    return false;
   }
 
   std::optional<double> number_in(const Value& v, std::string_view key, double lo, double hi) {
@@ -299,6 +309,7 @@ class Builder {
                     fmt::format("write {}deg for degrees (or {}rad for radians)", t, t));
       return std::nullopt;
     }
+    if (!fits_float(v, key)) return std::nullopt;
     return v.unit == ast::Unit::deg ? v.number : v.number * (180.0 / kPi);
   }
 
