@@ -43,6 +43,11 @@ inline auto interpolate(const Array& attr, const uint32_t* idx, const glm::dvec3
   return T(float(b.x) * attr[idx[0]] + float(b.y) * attr[idx[1]] + float(b.z) * attr[idx[2]]);
 }
 
+// `phong` uses the reflection vector; every other model GL's half vector.
+inline shade::SpecularModel specular_model(ShadingModel m) {
+  return m == ShadingModel::phong ? shade::SpecularModel::reflection : shade::SpecularModel::blinn;
+}
+
 inline vec3 clamp_colour(vec3 c, bool clamp) {
   return clamp ? glm::clamp(c, vec3(0.0f), vec3(1.0f)) : c;
 }
@@ -119,10 +124,8 @@ inline void shade_sample(const SampleContext& ctx, uint32_t id, vec2 pos, float*
     n = o.model == ShadingModel::flat ? eye_face_normal(f, *s.scene, tri) : f.eye_normal[idx[2]];
   }
   if (back) n = -n;
-  const auto model = o.model == ShadingModel::phong ? shade::SpecularModel::reflection
-                                                    : shade::SpecularModel::blinn;
-  const shade::LightTerms t =
-      shade::light_terms(s.inputs, back ? o.back : o.front, p, n, model, s.debug_light);
+  const shade::LightTerms t = shade::light_terms(s.inputs, back ? o.back : o.front, p, n,
+                                                 specular_model(o.model), s.debug_light);
   const vec3 terms[4] = {t.ambient, t.diffuse, t.specular, t.emission};
   float* d = out + 3;
   for (const vec3& v : terms) {

@@ -23,15 +23,7 @@ bool is_per_pixel(ShadingModel m) {
   return m == ShadingModel::phong || m == ShadingModel::blinn_phong;
 }
 
-shade::SpecularModel specular_model(ShadingModel m) {
-  return m == ShadingModel::phong ? shade::SpecularModel::reflection : shade::SpecularModel::blinn;
-}
-
-vec3 clamp_if(vec3 c, bool clamp) {
-  return clamp ? glm::clamp(c, vec3(0.0f), vec3(1.0f)) : c;
-}
-
-// Lights `count` points given by `point(i)` -> (p, n) with one material, writing clamp_if'd
+// Lights `count` points given by `point(i)` -> (p, n) with one material, writing clamp_colour'd
 // colours through `store(i, colour)`, in blocks laid out for the batched kernel.
 template <class Point, class Store>
 void light_points(const ShadingState& s, const shade::SurfaceMaterial& m,
@@ -48,7 +40,7 @@ void light_points(const ShadingState& s, const shade::SurfaceMaterial& m,
     const shade::PointBatch batch{px.data(), py.data(), pz.data(), nx.data(),
                                   ny.data(), nz.data(), n};
     shade::light_batch(s.inputs, m, batch, model, r.data(), g.data(), b.data());
-    for (size_t i = 0; i < n; ++i) store(base + i, clamp_if(vec3(r[i], g[i], b[i]), s.clamp));
+    for (size_t i = 0; i < n; ++i) store(base + i, clamp_colour(vec3(r[i], g[i], b[i]), s.clamp));
   }
 }
 
