@@ -56,7 +56,7 @@ endfunction()
 
 glint_module(core DEPS fmt::fmt)
 glint_module(parse DEPS glint_core)
-glint_module(geom DEPS glint_core)
+glint_module(geom DEPS glint_core TBB::tbb)
 glint_module(scene DEPS glint_parse glint_geom glint_io TinyGLTF::TinyGLTF)
 glint_module(raster DEPS glint_core TBB::tbb)
 glint_module(shade DEPS glint_scene)
