@@ -79,6 +79,9 @@ inline float coverage_at(const Prepared& p, float r, LineCap cap, float cx, floa
   const float qx = cx - p.ax, qy = cy - p.ay;
   u = qx * p.tx + qy * p.ty;
   const float v = qy * p.tx - qx * p.ty;
+  // Beyond r + ½√2 across, or that far past an end, neither band nor disc reaches the pixel.
+  const float reach = r + 0.7072f;
+  if (std::abs(v) >= reach || u <= -reach || u >= p.length + reach) return 0.0f;
   float c = band_area(v, r, p.ty, p.tx) * overlap(u, 0.0f, p.length);
   if (cap == LineCap::round) {
     // Each end's disc, approximated by the band of its radius across the direction from the
@@ -175,8 +178,10 @@ float visible_fraction(const VisibilityBuffer& vis, const Prepared& seg, float p
       continue;
     }
     const float zs = vis.depth[i];
-    const float bias = kLineDepthBias + kLineSlopeBias * depth_slope(vis, x, y, s, zs);
-    pass += z <= zs + bias;
+    // The slope is read only where the constant bias alone fails (the same answer: rounding
+    // is monotonic, so z <= zs + c implies z <= zs + (c + 2·slope)).
+    pass += z <= zs + kLineDepthBias ||
+            z <= zs + (kLineDepthBias + kLineSlopeBias * depth_slope(vis, x, y, s, zs));
   }
   return float(pass) / float(vis.samples);
 }
@@ -209,123 +214,167 @@ bool project_segment(const vec4& a, const vec4& b, int width, int height, LinePo
   return finite(out_a) && finite(out_b);
 }
 
-void line_coverage(std::span<const LineSegment> segments, const LineStyle& style,
-                   const VisibilityBuffer& vis, std::vector<float>& coverage) {
-  const int W = vis.width, H = vis.height;
-  coverage.assign(size_t(std::max(W, 0)) * size_t(std::max(H, 0)), 0.0f);
-  const float r = 0.5f * clamp_width(style.width);
-  if (W <= 0 || H <= 0 || r <= 0.0f) return;
-  // Pixels whose centre is more than r + ½√2 from a segment see none of it: grow by r + 1.
-  const float grow = r + 1.0f;
+namespace {
 
-  std::vector<Prepared> prepared;
-  prepared.reserve(segments.size());
-  for (const LineSegment& s : segments) {
-    LinePoint a = s.a, b = s.b;
-    if (!finite(a) || !finite(b)) continue;
-    if (!clip_2d(a, b, -grow, -grow, float(W) + grow, float(H) + grow)) continue;
-    Prepared p = prepare(a, b);
-    if (style.cap == LineCap::butt && p.length == 0.0f) continue;
-    p.faces[0] = s.faces[0], p.faces[1] = s.faces[1];
-    prepared.push_back(p);
-  }
-
-  // Bins: tile-major, in segment order inside a tile.
-  const int tiles_x = (W + kTileSize - 1) / kTileSize, tiles_y = (H + kTileSize - 1) / kTileSize;
-  const size_t tiles = size_t(tiles_x) * size_t(tiles_y);
+// Segments clipped, prepared and binned to tiles: tile t draws segments
+// bins[start[t] .. start[t + 1]) in segment order.
+struct Binned {
   struct Box {
     int x0, y0, x1, y1;  // inclusive pixels
   };
-  std::vector<Box> boxes(prepared.size());
-  std::vector<uint32_t> start(tiles + 1, 0);
-  for (size_t i = 0; i < prepared.size(); ++i) {
-    const Prepared& p = prepared[i];
-    Box& bx = boxes[i];
-    bx.x0 = std::max(0, int(std::floor(std::min(p.ax, p.bx) - grow)));
-    bx.x1 = std::min(W - 1, int(std::floor(std::max(p.ax, p.bx) + grow)));
-    bx.y0 = std::max(0, int(std::floor(std::min(p.ay, p.by) - grow)));
-    bx.y1 = std::min(H - 1, int(std::floor(std::max(p.ay, p.by) + grow)));
+  int width = 0, height = 0, tiles_x = 0, tiles_y = 0;
+  float r = 0.0f;     // half width
+  float grow = 0.0f;  // how far from a segment a pixel centre can see it
+  LineCap cap = LineCap::round;
+  std::vector<Prepared> segments;
+  std::vector<Box> boxes;
+  std::vector<uint32_t> start, bins;
+
+  size_t tiles() const { return size_t(tiles_x) * size_t(tiles_y); }
+};
+
+Binned bin_segments(std::span<const LineSegment> segments, const LineStyle& style, int W, int H) {
+  Binned b;
+  b.width = W, b.height = H;
+  b.tiles_x = (W + kTileSize - 1) / kTileSize, b.tiles_y = (H + kTileSize - 1) / kTileSize;
+  b.r = 0.5f * clamp_width(style.width);
+  b.cap = style.cap;
+  b.start.assign(b.tiles() + 1, 0);
+  if (b.r <= 0.0f) return b;
+  // Pixels whose centre is more than r + ½√2 from a segment see none of it: grow by r + 1.
+  b.grow = b.r + 1.0f;
+  const float g = b.grow;
+  b.segments.reserve(segments.size());
+  for (const LineSegment& s : segments) {
+    LinePoint pa = s.a, pb = s.b;
+    if (!finite(pa) || !finite(pb)) continue;
+    if (!clip_2d(pa, pb, -g, -g, float(W) + g, float(H) + g)) continue;
+    Prepared p = prepare(pa, pb);
+    if (style.cap == LineCap::butt && p.length == 0.0f) continue;
+    p.faces[0] = s.faces[0], p.faces[1] = s.faces[1];
+    Binned::Box bx;
+    bx.x0 = std::max(0, int(std::floor(std::min(p.ax, p.bx) - g)));
+    bx.x1 = std::min(W - 1, int(std::floor(std::max(p.ax, p.bx) + g)));
+    bx.y0 = std::max(0, int(std::floor(std::min(p.ay, p.by) - g)));
+    bx.y1 = std::min(H - 1, int(std::floor(std::max(p.ay, p.by) + g)));
     if (bx.x0 > bx.x1 || bx.y0 > bx.y1) continue;
+    b.segments.push_back(p);
+    b.boxes.push_back(bx);
+  }
+  auto for_each_tile = [&](const Binned::Box& bx, auto&& f) {
     for (int ty = bx.y0 / kTileSize; ty <= bx.y1 / kTileSize; ++ty)
       for (int tx = bx.x0 / kTileSize; tx <= bx.x1 / kTileSize; ++tx)
-        ++start[size_t(ty) * size_t(tiles_x) + size_t(tx) + 1];
-  }
-  for (size_t t = 0; t < tiles; ++t) start[t + 1] += start[t];
-  std::vector<uint32_t> bins(start[tiles]);
-  {
-    std::vector<uint32_t> next(start.begin(), start.end() - 1);
-    for (size_t i = 0; i < prepared.size(); ++i) {
-      const Box& bx = boxes[i];
-      if (bx.x0 > bx.x1 || bx.y0 > bx.y1) continue;
-      for (int ty = bx.y0 / kTileSize; ty <= bx.y1 / kTileSize; ++ty)
-        for (int tx = bx.x0 / kTileSize; tx <= bx.x1 / kTileSize; ++tx)
-          bins[next[size_t(ty) * size_t(tiles_x) + size_t(tx)]++] = uint32_t(i);
-    }
-  }
+        f(size_t(ty) * size_t(b.tiles_x) + size_t(tx));
+  };
+  for (const Binned::Box& bx : b.boxes) for_each_tile(bx, [&](size_t t) { ++b.start[t + 1]; });
+  for (size_t t = 0; t < b.tiles(); ++t) b.start[t + 1] += b.start[t];
+  b.bins.resize(b.start[b.tiles()]);
+  std::vector<uint32_t> next(b.start.begin(), b.start.end() - 1);
+  for (size_t i = 0; i < b.boxes.size(); ++i)
+    for_each_tile(b.boxes[i], [&](size_t t) { b.bins[next[t]++] = uint32_t(i); });
+  return b;
+}
 
-  tbb::parallel_for(size_t(0), tiles, [&](size_t tile) {
-    const int tx = int(tile % size_t(tiles_x)), ty = int(tile / size_t(tiles_x));
-    const int X0 = tx * kTileSize, Y0 = ty * kTileSize;
-    const int X1 = std::min(W, X0 + kTileSize) - 1, Y1 = std::min(H, Y0 + kTileSize) - 1;
-    for (uint32_t k = start[tile]; k < start[tile + 1]; ++k) {
-      const Prepared& p = prepared[bins[k]];
-      const Box& bx = boxes[bins[k]];
-      const int x0 = std::max(X0, bx.x0), x1 = std::min(X1, bx.x1);
-      const int y0 = std::max(Y0, bx.y0), y1 = std::min(Y1, bx.y1);
-      for (int y = y0; y <= y1; ++y) {
-        const float cy = float(y) + 0.5f;
-        // Row span of the band |(q - a)·n| <= grow, where the segment is not near horizontal.
-        int rx0 = x0, rx1 = x1;
-        if (std::abs(p.ty) > 1e-3f) {
-          const float xc = p.ax + (cy - p.ay) * p.tx / p.ty;
-          const float half = grow / std::abs(p.ty);
-          rx0 = std::max(x0, int(std::floor(xc - half - 0.5f)));
-          rx1 = std::min(x1, int(std::ceil(xc + half - 0.5f)));
-        }
-        float* row = coverage.data() + size_t(y) * size_t(W);
-        for (int x = rx0; x <= rx1; ++x) {
-          const float cx = float(x) + 0.5f;
-          float u;
-          const float g = coverage_at(p, r, style.cap, cx, cy, u);
-          if (g <= row[x]) continue;  // cannot raise the max
-          const float t = std::clamp(u, 0.0f, p.length);
-          const float f = p.length > 0.0f ? t / p.length : 0.0f;
-          const float c =
-              g * visible_fraction(vis, p, p.ax + t * p.tx, p.ay + t * p.ty, p.az + f * p.dz);
-          row[x] = std::max(row[x], c);
-        }
+// Max-combines the coverage of tile `tile`'s segments into out[(y - oy) * stride + (x - ox)].
+void cover_tile(const Binned& b, size_t tile, const VisibilityBuffer& vis, float* out,
+                size_t stride, int ox, int oy) {
+  const int tx = int(tile % size_t(b.tiles_x)), ty = int(tile / size_t(b.tiles_x));
+  const int X0 = tx * kTileSize, Y0 = ty * kTileSize;
+  const int X1 = std::min(b.width, X0 + kTileSize) - 1, Y1 = std::min(b.height, Y0 + kTileSize) - 1;
+  for (uint32_t k = b.start[tile]; k < b.start[tile + 1]; ++k) {
+    const Prepared& p = b.segments[b.bins[k]];
+    const Binned::Box& bx = b.boxes[b.bins[k]];
+    const int x0 = std::max(X0, bx.x0), x1 = std::min(X1, bx.x1);
+    const int y0 = std::max(Y0, bx.y0), y1 = std::min(Y1, bx.y1);
+    for (int y = y0; y <= y1; ++y) {
+      const float cy = float(y) + 0.5f;
+      // Row span of the band |(q - a)·n| <= grow, where the segment is not near horizontal.
+      int rx0 = x0, rx1 = x1;
+      if (std::abs(p.ty) > 1e-3f) {
+        const float xc = p.ax + (cy - p.ay) * p.tx / p.ty;
+        const float half = b.grow / std::abs(p.ty);
+        rx0 = std::max(x0, int(std::floor(xc - half - 0.5f)));
+        rx1 = std::min(x1, int(std::ceil(xc + half - 0.5f)));
+      }
+      float* row = out + size_t(y - oy) * stride - size_t(ox);
+      for (int x = rx0; x <= rx1; ++x) {
+        const float cx = float(x) + 0.5f;
+        float u;
+        const float g = coverage_at(p, b.r, b.cap, cx, cy, u);
+        if (g <= row[x]) continue;  // cannot raise the max
+        const float t = std::clamp(u, 0.0f, p.length);
+        const float f = p.length > 0.0f ? t / p.length : 0.0f;
+        const float c =
+            g * visible_fraction(vis, p, p.ax + t * p.tx, p.ay + t * p.ty, p.az + f * p.dz);
+        row[x] = std::max(row[x], c);
       }
     }
+  }
+}
+
+// The one compositing formula of composite_coverage and draw_lines.
+inline void blend(float* px, const vec3& color, float c) {
+  for (int k = 0; k < 3; ++k) px[k] = color[k] * c + px[k] * (1.0f - c);
+  px[3] = c + px[3] * (1.0f - c);
+}
+
+void check_rgba(const FloatImage& image, size_t expected_pixels, const char* what) {
+  const size_t n = size_t(image.width) * size_t(image.height);
+  const int ch = image.channels();
+  if (expected_pixels != n || ch < 4 || image.channel_names[0] != "R" ||
+      image.channel_names[1] != "G" || image.channel_names[2] != "B" ||
+      image.channel_names[3] != "A" || image.pixels.size() != n * size_t(ch)) {
+    throw Error(std::string("raster: ") + what + " of " + std::to_string(expected_pixels) +
+                " pixels does not match an RGBA image of " + std::to_string(image.width) + "x" +
+                std::to_string(image.height));
+  }
+}
+
+}  // namespace
+
+void line_coverage(std::span<const LineSegment> segments, const LineStyle& style,
+                   const VisibilityBuffer& vis, std::vector<float>& coverage) {
+  const int W = std::max(vis.width, 0), H = std::max(vis.height, 0);
+  coverage.assign(size_t(W) * size_t(H), 0.0f);
+  if (W == 0 || H == 0) return;
+  const Binned b = bin_segments(segments, style, W, H);
+  tbb::parallel_for(size_t(0), b.tiles(), [&](size_t tile) {
+    if (b.start[tile] != b.start[tile + 1])
+      cover_tile(b, tile, vis, coverage.data(), size_t(W), 0, 0);
   });
 }
 
 void composite_coverage(std::span<const float> coverage, const vec3& color, FloatImage& image) {
-  const size_t n = size_t(image.width) * size_t(image.height);
-  const int ch = image.channels();
-  if (coverage.size() != n || ch < 4 || image.channel_names[0] != "R" ||
-      image.channel_names[1] != "G" || image.channel_names[2] != "B" ||
-      image.channel_names[3] != "A" || image.pixels.size() != n * size_t(ch)) {
-    throw Error("raster: line coverage of " + std::to_string(coverage.size()) +
-                " pixels does not match an RGBA image of " + std::to_string(image.width) + "x" +
-                std::to_string(image.height));
-  }
-  tbb::parallel_for(tbb::blocked_range<size_t>(0, n, 4096),
-                    [&](const tbb::blocked_range<size_t>& b) {
-                      for (size_t i = b.begin(); i != b.end(); ++i) {
-                        const float c = coverage[i];
-                        if (c <= 0.0f) continue;  // leaves the pixel's bits alone
-                        float* px = image.pixels.data() + i * size_t(ch);
-                        for (int k = 0; k < 3; ++k) px[k] = color[k] * c + px[k] * (1.0f - c);
-                        px[3] = c + px[3] * (1.0f - c);
-                      }
+  check_rgba(image, coverage.size(), "line coverage");
+  const size_t ch = size_t(image.channels());
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, coverage.size(), 4096),
+                    [&](const tbb::blocked_range<size_t>& r) {
+                      for (size_t i = r.begin(); i != r.end(); ++i)
+                        if (coverage[i] > 0.0f)  // leaves the pixel's bits alone
+                          blend(image.pixels.data() + i * ch, color, coverage[i]);
                     });
 }
 
 void draw_lines(std::span<const LineSegment> segments, const LineStyle& style,
-                const VisibilityBuffer& visibility, FloatImage& image) {
-  std::vector<float> coverage;
-  line_coverage(segments, style, visibility, coverage);
-  composite_coverage(coverage, style.color, image);
+                const VisibilityBuffer& vis, FloatImage& image) {
+  const int W = std::max(vis.width, 0), H = std::max(vis.height, 0);
+  check_rgba(image, size_t(W) * size_t(H), "visibility");
+  if (W == 0 || H == 0) return;
+  // Tile by tile, coverage in a tile-sized buffer and compositing straight after: no
+  // frame-sized pass for the (few) tiles that lines touch.
+  const Binned b = bin_segments(segments, style, W, H);
+  tbb::parallel_for(size_t(0), b.tiles(), [&](size_t tile) {
+    if (b.start[tile] == b.start[tile + 1]) return;
+    float local[kTileSize * kTileSize] = {};
+    const int X0 = int(tile % size_t(b.tiles_x)) * kTileSize;
+    const int Y0 = int(tile / size_t(b.tiles_x)) * kTileSize;
+    cover_tile(b, tile, vis, local, kTileSize, X0, Y0);
+    for (int y = Y0; y < std::min(H, Y0 + kTileSize); ++y)
+      for (int x = X0; x < std::min(W, X0 + kTileSize); ++x) {
+        const float c = local[(y - Y0) * kTileSize + (x - X0)];
+        if (c > 0.0f) blend(image.pixel(x, y), style.color, c);
+      }
+  });
 }
 
 }  // namespace glint::raster

@@ -99,7 +99,8 @@ void line_coverage(std::span<const LineSegment> segments, const LineStyle& style
 // a = c + a·(1 - c). Throws glint::Error when the sizes or channels do not match.
 void composite_coverage(std::span<const float> coverage, const vec3& color, FloatImage& image);
 
-// line_coverage, then composite_coverage with style.color. Lines of several styles are drawn
+// line_coverage, then composite_coverage with style.color (the same bits; done tile by tile,
+// without frame-sized buffers, and throws the same way). Lines of several styles are drawn
 // by several calls, later calls over earlier ones (e.g. creases, then silhouettes over them).
 void draw_lines(std::span<const LineSegment> segments, const LineStyle& style,
                 const VisibilityBuffer& visibility, FloatImage& image);
