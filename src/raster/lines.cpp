@@ -42,9 +42,11 @@ Prepared prepare(const LinePoint& a, const LinePoint& b) {
   return p;
 }
 
-// Overlap of the pixel's extent [d - ½, d + ½] with [lo, hi].
+// Overlap of the pixel's extent [d - ½, d + ½] with [lo, hi], as 1 minus the parts cut off
+// above and below, so that a pixel fully inside gets exactly 1 (min - max of the ends rounds).
 inline float overlap(float d, float lo, float hi) {
-  return std::max(0.0f, std::min(hi, d + 0.5f) - std::max(lo, d - 0.5f));
+  const float above = std::max(0.0f, d + 0.5f - hi), below = std::max(0.0f, lo - (d - 0.5f));
+  return std::max(0.0f, 1.0f - above - below);
 }
 
 // Area of the unit pixel on the side s' <= s of a line, s measured from the pixel centre

@@ -3,6 +3,7 @@
 #include "glint/raster/lines.h"
 
 #include <gtest/gtest.h>
+#include <glm/gtc/matrix_transform.hpp>
 
 #include <tbb/task_arena.h>
 
@@ -12,6 +13,9 @@
 #include <numeric>
 
 #include "glint/core/error.h"
+#include "glint/geom/adjacency.h"
+#include "glint/geom/edges.h"
+#include "glint/geom/primitives.h"
 #include "unit/raster/raster_test_util.h"
 
 namespace glint::raster {
@@ -333,6 +337,67 @@ TEST(Lines, SameBitsAtOneAndFourThreads) {
   ASSERT_EQ(one.size(), four.size());
   EXPECT_EQ(std::memcmp(one.data(), four.data(), one.size() * sizeof(float)), 0);
   EXPECT_GT(sum(one), 1000.0);  // lines were drawn, not an empty answer
+}
+
+TEST(Lines, IcosphereSilhouetteEndToEnd) {
+  // The conventions a post pass follows, end to end: an icosphere (level 3) at the origin, eye
+  // at (0, 0, 5), 45° perspective, 128², back faces culled. Edges are classified in object
+  // space (the model is the identity), projected from the same clip-space vertices the
+  // rasterizer drew, with their faces' triangle ids. Every silhouette segment is then drawn in
+  // full at its midpoint (width 3: the pixel holding the midpoint is within ½√2 of the line,
+  // inside its core), and the edges between two back faces, hidden behind the front, leave
+  // no trace inside the outline (projected radius 31.5 px; checked inside 28 px).
+  const int w = 128, h = 128;
+  const geom::Mesh mesh = geom::icosphere(3);
+  const geom::Adjacency adj = geom::build_adjacency(mesh);
+  const mat4 mvp = glm::perspective(glm::radians(45.0f), 1.0f, 1.0f, 100.0f) *
+                   glm::lookAt(vec3(0, 0, 5), vec3(0), vec3(0, 1, 0));
+  test::Mesh m;
+  for (const vec3& p : mesh.positions) m.add_vertex(mvp * vec4(p, 1.0f));
+  m.indices = mesh.indices;
+  m.draws = {DrawCall{0, uint32_t(mesh.triangle_count()), Cull::back}};
+  const VisibilityBuffer vis = test::render(m.input(w, h, 1));
+
+  geom::EdgeQuery q;
+  q.view.eye = vec3(0, 0, 5);
+  q.crease_angle_deg = 0.0f;  // every non-flat edge: all of them
+  const std::vector<geom::ClassifiedEdge> edges = geom::classify_edges(mesh, adj, q);
+  // With the faces' ids, and without them (the slope bias alone must hold the rim).
+  for (const bool with_faces : {true, false}) {
+    std::vector<LineSegment> silhouettes, back;
+    for (const geom::ClassifiedEdge& c : edges) {
+      const geom::Edge& e = adj.edges[c.edge];
+      LineSegment s;
+      ASSERT_TRUE(project_segment(m.clip[e.v0], m.clip[e.v1], w, h, s.a, s.b));
+      if (with_faces) {
+        s.faces[0] = e.face0;  // one object at triangle 0: mesh face = frame triangle id
+        s.faces[1] = e.face1;
+      }
+      const vec3 p = mesh.positions[e.v0];
+      const bool front0 = glm::dot(q.view.eye - p, mesh.face_normals[e.face0]) > 0.0f;
+      const bool front1 = glm::dot(q.view.eye - p, mesh.face_normals[e.face1]) > 0.0f;
+      if (c.kinds & geom::kEdgeSilhouette)
+        silhouettes.push_back(s);
+      else if (!front0 && !front1)
+        back.push_back(s);
+    }
+    ASSERT_GT(silhouettes.size(), 40u);
+    ASSERT_GT(back.size(), 1000u);
+    LineStyle style;
+    style.width = 3.0f;
+    std::vector<float> cov;
+    line_coverage(silhouettes, style, vis, cov);
+    for (const LineSegment& s : silhouettes) {
+      const int x = int(std::floor(0.5f * (s.a.x + s.b.x)));
+      const int y = int(std::floor(0.5f * (s.a.y + s.b.y)));
+      EXPECT_EQ(cov[size_t(y) * w + size_t(x)], 1.0f) << x << "," << y << " " << with_faces;
+    }
+    line_coverage(back, style, vis, cov);
+    for (int y = 0; y < h; ++y)
+      for (int x = 0; x < w; ++x)
+        if (std::hypot(x + 0.5f - 64.0f, y + 0.5f - 64.0f) < 28.0f)
+          EXPECT_EQ(cov[size_t(y) * w + size_t(x)], 0.0f) << x << "," << y << " " << with_faces;
+  }
 }
 
 }  // namespace
