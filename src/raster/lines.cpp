@@ -298,17 +298,18 @@ void cover_tile(const Binned& b, size_t tile, const VisibilityBuffer& vis, float
         rx0 = std::max(x0, int(std::floor(xc - half - 0.5f)));
         rx1 = std::min(x1, int(std::ceil(xc + half - 0.5f)));
       }
-      float* row = out + size_t(y - oy) * stride - size_t(ox);
+      float* row = out + size_t(y - oy) * stride;  // pixel x at row[x - ox]
       for (int x = rx0; x <= rx1; ++x) {
         const float cx = float(x) + 0.5f;
         float u;
         const float g = coverage_at(p, b.r, b.cap, cx, cy, u);
-        if (g <= row[x]) continue;  // cannot raise the max
+        float& dst = row[x - ox];
+        if (g <= dst) continue;  // cannot raise the max
         const float t = std::clamp(u, 0.0f, p.length);
         const float f = p.length > 0.0f ? t / p.length : 0.0f;
         const float c =
             g * visible_fraction(vis, p, p.ax + t * p.tx, p.ay + t * p.ty, p.az + f * p.dz);
-        row[x] = std::max(row[x], c);
+        dst = std::max(dst, c);
       }
     }
   }

@@ -6,6 +6,12 @@
 // Conventions are the rasterizer's (raster.h, src/raster/frame_setup.h): buffer space in
 // pixels, x right, y DOWN, row 0 at the top; pixel (px, py) spans [px, px + 1) × [py, py + 1)
 // and its centre is (px + 0.5, py + 0.5); depth is GL window depth in [0, 1], 0 near.
+//
+// A post pass draws an object's classified edges (geom::classify_edges) from the clip-space
+// vertices the rasterizer drew: segment ends project_segment(clip[first_vertex + edge.v0],
+// clip[first_vertex + edge.v1]), faces first_triangle + edge.face0 / face1 (kEmptySample for
+// kNoFace), in edge order, one draw_lines call per style, after the shading pass has filled
+// the image and before the colour pipeline.
 #pragma once
 
 #include <cstdint>
