@@ -394,9 +394,11 @@ TEST(Lines, IcosphereSilhouetteEndToEnd) {
     }
     line_coverage(back, style, vis, cov);
     for (int y = 0; y < h; ++y)
-      for (int x = 0; x < w; ++x)
-        if (std::hypot(x + 0.5f - 64.0f, y + 0.5f - 64.0f) < 28.0f)
+      for (int x = 0; x < w; ++x) {
+        if (std::hypot(x + 0.5f - 64.0f, y + 0.5f - 64.0f) < 28.0f) {
           EXPECT_EQ(cov[size_t(y) * w + size_t(x)], 0.0f) << x << "," << y << " " << with_faces;
+        }
+      }
   }
 }
 
