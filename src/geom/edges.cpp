@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
 namespace glint::geom {
@@ -15,24 +16,40 @@ constexpr size_t kEdgeChunk = 16384;
 struct Classifier {
   const Mesh& mesh;
   const EdgeQuery& query;
-  float crease_cos;  // n1·n2 below this is a crease; -2 (never) when creases are off
+  const std::vector<float>& facing;  // per face: (e·n), > 0 toward the eye
+  float crease_cos;                  // n1·n2 below this is a crease; -2 (never) when off
 
   uint8_t operator()(const Edge& e) const {
     if (e.v0 == e.v1 || e.face0 == kNoFace) return 0;
     if (e.face1 == kNoFace) return query.boundary ? kEdgeBoundary : 0;
-    const vec3 n1 = mesh.face_normals[e.face0], n2 = mesh.face_normals[e.face1];
     uint8_t kinds = 0;
     if (query.silhouette) {
-      const vec3 to_eye =
-          query.view.orthographic ? query.view.toward_eye : query.view.eye - mesh.positions[e.v0];
-      const float s1 = glm::dot(to_eye, n1), s2 = glm::dot(to_eye, n2);
+      const float s1 = facing[e.face0], s2 = facing[e.face1];
       // (s1 s2 <= 0) without the product, which could underflow to 0 for tiny factors.
       if ((s1 <= 0.0f && s2 >= 0.0f) || (s1 >= 0.0f && s2 <= 0.0f)) kinds |= kEdgeSilhouette;
     }
-    if (glm::dot(n1, n2) < crease_cos) kinds |= kEdgeCrease;
+    if (crease_cos > -2.0f &&
+        glm::dot(mesh.face_normals[e.face0], mesh.face_normals[e.face1]) < crease_cos)
+      kinds |= kEdgeCrease;
     return kinds;
   }
 };
+
+// e·n of every face, e taken at the face's first corner: one facing decision per face, so
+// that all edges of a face agree on it (rounding cannot make a face front-facing for one
+// edge and back-facing for the next) and silhouette loops close.
+void face_facing(const Mesh& mesh, const EdgeView& view, std::vector<float>& facing) {
+  const size_t nt = mesh.triangle_count();
+  facing.resize(nt);
+  tbb::parallel_for(
+      tbb::blocked_range<size_t>(0, nt, kEdgeChunk), [&](const tbb::blocked_range<size_t>& r) {
+        for (size_t f = r.begin(); f != r.end(); ++f) {
+          const vec3 to_eye =
+              view.orthographic ? view.toward_eye : view.eye - mesh.positions[mesh.indices[3 * f]];
+          facing[f] = glm::dot(to_eye, mesh.face_normals[f]);
+        }
+      });
+}
 
 }  // namespace
 
@@ -45,7 +62,9 @@ void classify_edges(const Mesh& mesh, const Adjacency& adjacency, const EdgeQuer
     const double theta = std::clamp(double(*query.crease_angle_deg), 0.0, 180.0);
     crease_cos = float(std::cos(theta * 3.14159265358979323846 / 180.0));
   }
-  const Classifier classify{mesh, query, crease_cos};
+  std::vector<float> facing;
+  if (query.silhouette) face_facing(mesh, query.view, facing);
+  const Classifier classify{mesh, query, facing, crease_cos};
 
   // Pass 1: kinds per edge and a count per chunk; pass 2: each chunk writes its slice.
   const size_t n = edges.size();

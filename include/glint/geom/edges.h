@@ -48,9 +48,11 @@ struct ClassifiedEdge {
 // Classifies every edge of `adjacency` (built from `mesh`; for a mesh with hard edges such as
 // the cube, built with weld_by_position = true, or its edges are all boundaries):
 // - silhouette: two faces and (e·n1)(e·n2) <= 0, e = eye - (a point of the edge) under
-//   perspective, toward_eye under orthographic projection. Any point of the edge gives the
-//   same signs (the edge lies in both face planes); v0 is used. An edge-on face (e·n = 0)
-//   makes all of its edges silhouettes, as the <= of the definition says.
+//   perspective, toward_eye under orthographic projection. Any point of a face's plane gives
+//   the same sign, so each face's e·n is evaluated once, at its first corner: all edges of a
+//   face agree on its facing (no rounding can flip it from one edge to the next) and
+//   silhouette loops close. An edge-on face (e·n = 0) makes all of its edges silhouettes, as
+//   the <= of the definition says.
 // - crease: two faces and n1·n2 < cos θ.
 // - boundary: one face.
 // A non-manifold edge is classified from its two lowest faces (the ones Adjacency keeps); a

@@ -30,8 +30,9 @@ inline constexpr float kMaxLineWidth = 64.0f;
 // Depth bias, in window depth units, added to the surface's depth before the test
 // "line depth <= surface depth + bias". The constant part absorbs float rounding between the
 // rasterizer's depth plane (from snapped vertices) and the line's own interpolation: 1e-5 is
-// ~170 float ulps at depth 1, and behind a surface at eye distance 5 with near 0.1 it is
-// ~2.5 mm, far below what a scene shows.
+// ~170 float ulps at depth 1; at eye distance d it is 1e-5·d²/near scene units (window depth
+// changes by near/d² per unit there): 0.0025 at d = 5, near = 0.1; 0.004 at the bench
+// scene's d = 19.6, near = 1.
 inline constexpr float kLineDepthBias = 1e-5f;
 // The slope part: the surface's depth is read at the samples of the pixel that holds the
 // line's centre point, which is less than one pixel away in x and in y, so the surface plane

@@ -254,9 +254,11 @@ TEST(Edges, SameAtAnyThreadCountAndAsASerialLoop) {
   for (size_t i = 0; i < a.edges.size(); ++i) {
     const Edge& e = a.edges[i];
     const vec3 n1 = m.face_normals[e.face0], n2 = m.face_normals[e.face1];
-    const vec3 v = q.view.eye - m.positions[e.v0];
+    // Each face's e·n at its first corner, as documented.
+    const float s1 = glm::dot(q.view.eye - m.positions[m.indices[3 * e.face0]], n1);
+    const float s2 = glm::dot(q.view.eye - m.positions[m.indices[3 * e.face1]], n2);
     uint8_t k = 0;
-    if (glm::dot(v, n1) * glm::dot(v, n2) <= 0.0f) k |= kEdgeSilhouette;
+    if (s1 * s2 <= 0.0f) k |= kEdgeSilhouette;
     if (glm::dot(n1, n2) < c) k |= kEdgeCrease;
     if (k) serial.push_back({uint32_t(i), k});
   }
