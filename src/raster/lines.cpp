@@ -321,6 +321,13 @@ inline void blend(float* px, const vec3& color, float c) {
   px[3] = c + px[3] * (1.0f - c);
 }
 
+void check_visibility(const VisibilityBuffer& vis) {
+  const size_t n = size_t(std::max(vis.width, 0)) * size_t(std::max(vis.height, 0)) *
+                   size_t(std::max(vis.samples, 0));
+  if (vis.samples < 1 || vis.ids.size() != n || vis.depth.size() != n)
+    throw Error("raster: visibility buffer arrays do not match its size");
+}
+
 void check_rgba(const FloatImage& image, size_t expected_pixels, const char* what) {
   const size_t n = size_t(image.width) * size_t(image.height);
   const int ch = image.channels();
@@ -337,6 +344,7 @@ void check_rgba(const FloatImage& image, size_t expected_pixels, const char* wha
 
 void line_coverage(std::span<const LineSegment> segments, const LineStyle& style,
                    const VisibilityBuffer& vis, std::vector<float>& coverage) {
+  check_visibility(vis);
   const int W = std::max(vis.width, 0), H = std::max(vis.height, 0);
   coverage.assign(size_t(W) * size_t(H), 0.0f);
   if (W == 0 || H == 0) return;
@@ -360,6 +368,7 @@ void composite_coverage(std::span<const float> coverage, const vec3& color, Floa
 
 void draw_lines(std::span<const LineSegment> segments, const LineStyle& style,
                 const VisibilityBuffer& vis, FloatImage& image) {
+  check_visibility(vis);
   const int W = std::max(vis.width, 0), H = std::max(vis.height, 0);
   check_rgba(image, size_t(W) * size_t(H), "visibility");
   if (W == 0 || H == 0) return;

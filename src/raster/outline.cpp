@@ -1,9 +1,12 @@
 #include "glint/raster/outline.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
+
+#include "glint/core/error.h"
 
 namespace glint::raster {
 namespace {
@@ -69,6 +72,9 @@ struct Context {
 void outline_coverage(const VisibilityBuffer& vis, const OutlineInput& input,
                       const OutlineParams& params, std::vector<float>& coverage) {
   const int W = vis.width, H = vis.height, S = vis.samples;
+  const size_t n = size_t(std::max(W, 0)) * size_t(std::max(H, 0)) * size_t(std::max(S, 0));
+  if (S < 1 || vis.ids.size() != n || vis.depth.size() != n)
+    throw Error("raster: visibility buffer arrays do not match its size");
   coverage.assign(size_t(std::max(W, 0)) * size_t(std::max(H, 0)), 0.0f);
   if (W <= 0 || H <= 0) return;
   const bool normals = !input.face_normals.empty() && params.normal_angle_deg <= 180.0f;

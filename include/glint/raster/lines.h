@@ -97,7 +97,8 @@ bool project_segment(const vec4& a, const vec4& b, int width, int height, LinePo
 // image grown by the line's half width; widths beyond kMaxLineWidth are clamped, non-finite
 // segments skipped. Tile-parallel in oneTBB's current arena; each tile task reads the
 // segments binned to it in segment order and writes only its pixels, so the result does not
-// depend on the number of threads. `coverage` is resized and overwritten.
+// depend on the number of threads. `coverage` is resized and overwritten. Throws glint::Error
+// when the visibility buffer's arrays do not match its size.
 void line_coverage(std::span<const LineSegment> segments, const LineStyle& style,
                    const VisibilityBuffer& visibility, std::vector<float>& coverage);
 

@@ -46,7 +46,8 @@ struct OutlineParams {
 // the pair (equal depth: the one earlier in row-major order), so outlines are one sample wide
 // and lie on the front object, never on the background. Parallel over rows in oneTBB's
 // current arena; the result does not depend on the number of threads. `coverage` is resized
-// and overwritten.
+// and overwritten. Throws glint::Error when the visibility buffer's arrays do not match its
+// size.
 void outline_coverage(const VisibilityBuffer& visibility, const OutlineInput& input,
                       const OutlineParams& params, std::vector<float>& coverage);
 

@@ -304,6 +304,10 @@ TEST(Lines, CompositeLeavesUncoveredPixelsAndChecksTheImage) {
   EXPECT_THROW(composite_coverage(short_cov, kRed, img), Error);
   img.channel_names = {"R", "G", "B", "Z"};
   EXPECT_THROW(composite_coverage(cov, kRed, img), Error);
+  EXPECT_THROW(draw_lines({}, LineStyle{}, sq.vis, img), Error);
+  VisibilityBuffer torn = sq.vis;
+  torn.depth.resize(10);
+  EXPECT_THROW(line_coverage({}, LineStyle{}, torn, cov), Error);
 }
 
 TEST(Lines, SameBitsAtOneAndFourThreads) {

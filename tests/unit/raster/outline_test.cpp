@@ -10,6 +10,7 @@
 #include <set>
 #include <utility>
 
+#include "glint/core/error.h"
 #include "unit/raster/raster_test_util.h"
 
 namespace glint::raster {
@@ -59,6 +60,9 @@ TEST(Outline, SquareOnBackgroundIsItsBorderPixels) {
   enabled[0] = 0;
   outline_coverage(vis, in, OutlineParams{}, cov);
   EXPECT_TRUE(marked(cov, w, h).empty());
+  VisibilityBuffer torn = vis;
+  torn.ids.resize(10);
+  EXPECT_THROW(outline_coverage(torn, in, OutlineParams{}, cov), Error);
 }
 
 TEST(Outline, OnlyTheSelectedObjectAndOnTheNearerSide) {
