@@ -389,10 +389,13 @@ class Reader {
     }
     if (!take_budget(a->count, name)) return false;
     const uint64_t element_bytes = uint64_t(cb) * uint64_t(components);
+    // The range is checked before anything is allocated: a corrupt count fails here.
+    Span s;
+    if (a->bufferView >= 0 &&
+        !span(a->bufferView, a->byteOffset, a->count, element_bytes, true, name, s))
+      return false;
     out.assign(a->count * size_t(components), 0.0f);
     if (a->bufferView >= 0) {
-      Span s;
-      if (!span(a->bufferView, a->byteOffset, a->count, element_bytes, true, name, s)) return false;
       for (size_t i = 0; i < a->count; ++i)
         for (int c = 0; c < components; ++c)
           out[i * size_t(components) + size_t(c)] = component_value(
@@ -434,12 +437,15 @@ class Reader {
       return false;
     }
     if (!take_budget(a->count, name)) return false;
-    out.assign(a->count, 0u);
     const int cb = component_bytes(a->componentType);
+    // Index buffer views have no stride (glTF 2.0 §3.6.2.4): read them tightly packed. The
+    // range is checked before anything is allocated.
+    Span s;
+    if (a->bufferView >= 0 &&
+        !span(a->bufferView, a->byteOffset, a->count, uint64_t(cb), false, name, s))
+      return false;
+    out.assign(a->count, 0u);
     if (a->bufferView >= 0) {
-      Span s;
-      // Index buffer views have no stride (glTF 2.0 §3.6.2.4): read them tightly packed.
-      if (!span(a->bufferView, a->byteOffset, a->count, uint64_t(cb), false, name, s)) return false;
       for (size_t i = 0; i < a->count; ++i)
         out[i] = index_value(s.base + i * size_t(cb), a->componentType);
     }

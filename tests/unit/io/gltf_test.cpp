@@ -485,10 +485,66 @@ TEST_F(GltfTest, CorruptRangesNameTheGltfElement) {
   p = edited_box(R"({"asset")", R"({"extensionsRequired":["KHR_draco_mesh_compression"],"asset")");
   EXPECT_EQ(only_error(p), p + ": extensionsRequired: extension \"KHR_draco_mesh_compression\" is "
                                "required and glint does not support it (compressed geometry)");
+  // A corrupt count fails at the range check, before anything is allocated for it.
+  p = edited_box(R"("count":24)", R"("count":60000000)");
+  EXPECT_EQ(only_error(p), p + ": accessors[1]: 60000000 elements at offset 0 need 720000000 "
+                               "bytes, bufferViews[1] has 576 bytes");
+  p = edited_box(R"("count":36)", R"("count":99999999999)");
+  EXPECT_EQ(only_error(p), p + ": accessors[0]: 99999999999 elements are more than glint reads "
+                               "from one file (67108864)");
   p = edited_box(R"({"asset")", R"({"asset)");
   EXPECT_EQ(only_error(p), p + ": [json.exception.parse_error.101] parse error at line 1, "
                                "column 11: syntax error while parsing object separator - invalid "
                                "literal; last read: '\"asset:{\"g'; expected ':'");
+}
+
+TEST_F(GltfTest, CamerasLightsAndEmissiveStrengthFromExtensions) {
+  Bin bin;
+  bin.add(std::vector<float>{0, 0, 0, 1, 0, 0, 0, 1, 0});
+  // Node 1 is turned 90 deg about x (quaternion x = sin 45, w = cos 45): its -Z points to +Y.
+  const std::string p = synthetic(
+      R"("extensionsRequired":["KHR_lights_punctual","KHR_materials_emissive_strength"],)"
+      R"("scenes":[{"nodes":[0,1,2]}],)"
+      R"("nodes":[{"mesh":0,"name":"tri"},)"
+      R"({"name":"spot","translation":[1,2,3],"rotation":[0.7071067811865476,0,0,0.7071067811865476],)"
+      R"("extensions":{"KHR_lights_punctual":{"light":0}}},)"
+      R"({"camera":0,"translation":[0,0,4]}],)"
+      R"("cameras":[{"type":"orthographic","name":"top","orthographic":{"xmag":2,"ymag":1.5,)"
+      R"("znear":0.5,"zfar":20}}],)"
+      R"("extensions":{"KHR_lights_punctual":{"lights":[{"type":"spot","color":[1,0.5,0.25],)"
+      R"("intensity":7,"range":9,"spot":{"innerConeAngle":0.25,"outerConeAngle":0.5}}]}},)"
+      R"("materials":[{"name":"glow","emissiveFactor":[1,0.5,0],)"
+      R"("extensions":{"KHR_materials_emissive_strength":{"emissiveStrength":4}}}],)"
+      R"("meshes":[{"primitives":[{"attributes":{"POSITION":0},"material":0}]}],)"
+      R"("accessors":[{"bufferView":0,"componentType":5126,"count":3,"type":"VEC3"}],)"
+      R"("bufferViews":[{"buffer":0,"byteLength":36}])",
+      bin);
+  Diagnostics d;
+  auto m = load_gltf(p, {}, kEntry, d);
+  ASSERT_TRUE(m);
+  EXPECT_TRUE(d.items().empty());
+  ASSERT_EQ(m->lights.size(), 1u);
+  const GltfLight& l = m->lights[0];
+  EXPECT_EQ(l.name, "spot");  // the light has no name: the node's
+  EXPECT_EQ(l.type, GltfLightType::spot);
+  EXPECT_EQ(l.position, vec3(1, 2, 3));
+  EXPECT_NEAR(l.direction.x, 0.0f, 1e-6);
+  EXPECT_NEAR(l.direction.y, 1.0f, 1e-6);
+  EXPECT_NEAR(l.direction.z, 0.0f, 1e-6);
+  EXPECT_EQ(l.color, vec3(1, 0.5f, 0.25f));
+  EXPECT_EQ(l.intensity, 7.0f);
+  EXPECT_EQ(l.range, 9.0f);
+  EXPECT_EQ(l.inner_cone, 0.25f);
+  EXPECT_EQ(l.outer_cone, 0.5f);
+  ASSERT_EQ(m->cameras.size(), 1u);
+  EXPECT_EQ(m->cameras[0].name, "top");
+  EXPECT_FALSE(m->cameras[0].perspective);
+  EXPECT_EQ(m->cameras[0].ymag, 1.5f);
+  EXPECT_EQ(m->cameras[0].znear, 0.5f);
+  EXPECT_EQ(m->cameras[0].zfar, 20.0f);
+  EXPECT_EQ(m->cameras[0].world[3], vec4(0, 0, 4, 1));
+  EXPECT_EQ(m->materials[0].emissive, vec3(4, 2, 0));
+  EXPECT_EQ(m->instances[0].material, 0);
 }
 
 TEST_F(GltfTest, MagicNotExtensionDecidesTheFormat) {
