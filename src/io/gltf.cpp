@@ -620,6 +620,7 @@ class Loader {
       m.textured = pbr.baseColorTexture.index >= 0 || pbr.metallicRoughnessTexture.index >= 0 ||
                    src.normalTexture.index >= 0 || src.occlusionTexture.index >= 0 ||
                    src.emissiveTexture.index >= 0;
+      m.emissive_textured = src.emissiveTexture.index >= 0;
       if (m.textured) ++m_textured;
       m_out.materials.push_back(std::move(m));
     }

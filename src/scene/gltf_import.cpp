@@ -99,8 +99,10 @@ Material gltf_material(const io::GltfMaterial& src, FileLoc loc) {
   m.specular = glm::mix(vec3(kGltfDielectricSpecular), base, src.metallic);
   const float r2 = src.roughness * src.roughness;
   const float s = r2 > 0.0f ? 2.0f / (r2 * r2) - 2.0f : kGltfMaxShininess;
-  m.shininess = vec3(std::clamp(s, 0.0f, kGltfMaxShininess));
-  m.emission = src.emissive;
+  m.shininess = vec3(std::clamp(s, kGltfMinShininess, kGltfMaxShininess));
+  // An emissive texture usually masks most of the surface, and its factor is typically
+  // [1 1 1]: the factor alone would make the whole object glow white.
+  m.emission = src.emissive_textured ? vec3(0.0f) : src.emissive;
   m.loc = loc;
   return m;
 }

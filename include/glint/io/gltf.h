@@ -61,7 +61,8 @@ struct GltfMaterial {
   float roughness = 1.0f;
   vec3 emissive{0.0f};  // emissiveFactor times KHR_materials_emissive_strength
   bool double_sided = false;
-  bool textured = false;  // any texture slot used (ignored by glint; factors used alone)
+  bool textured = false;           // any texture slot used (ignored by glint; factors used alone)
+  bool emissive_textured = false;  // emissiveTexture given: the factor only scales it
 };
 
 enum class GltfLightType { directional, point, spot };

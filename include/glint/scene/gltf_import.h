@@ -20,6 +20,9 @@ namespace glint::scene {
 
 // GL's limits, which the imported values are clamped to (GL_SHININESS, GL_SPOT_EXPONENT).
 inline constexpr float kGltfMaxShininess = 128.0f;
+// Shininess floor: GL's exponent 0 makes the highlight a constant k_s wherever n.l > 0, which
+// turns rough metals into flat discs; (n.h)^1 keeps a falloff.
+inline constexpr float kGltfMinShininess = 1.0f;
 inline constexpr float kGltfMaxSpotExponent = 128.0f;
 // glTF's dielectric reflectance at normal incidence (glTF 2.0 Appendix B, F0 = 0.04).
 inline constexpr float kGltfDielectricSpecular = 0.04f;
@@ -60,9 +63,11 @@ Material gltf_default_material();
 //   diffuse   k_d = baseColor.rgb × (1 - metallic)        (metals have no diffuse term)
 //   ambient   k_a = k_d                                    (ambient light is reflected diffusely)
 //   specular  k_s = mix(0.04, baseColor.rgb, metallic)     (F0: 0.04 dielectric, base colour metal)
-//   shininess s   = min(2 / roughness^4 - 2, 128), 128 at roughness 0
-//                   (Blinn-Phong exponent of the GGX/Trowbridge-Reitz lobe with α = roughness²)
-//   emission      = emissiveFactor (× KHR_materials_emissive_strength)
+//   shininess s   = clamp(2 / roughness^4 - 2, 1, 128), 128 at roughness 0
+//                   (Blinn-Phong exponent of the GGX/Trowbridge-Reitz lobe with α = roughness²;
+//                   at least 1, see kGltfMinShininess)
+//   emission      = emissiveFactor (× KHR_materials_emissive_strength); 0 when an
+//                   emissiveTexture is given (the factor only scales the unread texture)
 // baseColor alpha, textures and material extensions are ignored.
 Material gltf_material(const io::GltfMaterial& m, FileLoc loc);
 

@@ -191,7 +191,7 @@ TEST(GltfImport, MirroredNodeRendersFrontFacesOutward) {
     EXPECT_GT(glm::dot(glm::cross(b - a, c - a), (a + b + c) / 3.0f), 0.0f) << t;
   }
   // Rendered with back faces culled, the face towards the camera is lit head-on:
-  // 0.2 x 0.8 ambient + 0.8 diffuse + 0.04 specular ((n.h)^0 = 1) = 1; the inside of the far
+  // 0.2 x 0.8 ambient + 0.8 diffuse + 0.04 specular ((n.h)^1 = 1) = 1; the inside of the far
   // face, which a wrong winding would show, gets the ambient 0.16 only.
   EXPECT_NEAR(centre_red(mirrored.objects), 1.0f, 1e-6);
   EXPECT_NEAR(centre_red(import(plain).objects), 1.0f, 1e-6);
@@ -235,7 +235,7 @@ TEST(GltfImport, PbrFactorsMapToGlMaterials) {
   EXPECT_EQ(red.diffuse, vec3(0.800000011920929f, 0, 0));  // metallic 0: all diffuse
   EXPECT_EQ(red.ambient, red.diffuse);
   EXPECT_EQ(red.specular, vec3(0.04f));
-  EXPECT_EQ(red.shininess, vec3(0.0f));  // roughness 1: 2/1 - 2
+  EXPECT_EQ(red.shininess, vec3(1.0f));  // roughness 1: 2/1 - 2 = 0, raised to the floor 1
   EXPECT_EQ(red.emission, vec3(0.0f));
   EXPECT_EQ(red.loc.line, kEntry.line);
   EXPECT_FALSE(box.objects[0].back.has_value());
@@ -251,6 +251,9 @@ TEST(GltfImport, PbrFactorsMapToGlMaterials) {
   EXPECT_EQ(g.specular, vec3(1.0f, 0.75f, 0.25f));
   EXPECT_EQ(g.shininess, vec3(30.0f));  // 2 / 0.5^4 - 2
   EXPECT_EQ(g.emission, vec3(0.5f, 0, 0));
+  gold.emissive_textured = true;  // the factor only scales a texture glint does not read
+  EXPECT_EQ(gltf_material(gold, kEntry).emission, vec3(0.0f));
+  gold.emissive_textured = false;
   gold.metallic = 0.5f;
   gold.roughness = 0.0f;
   const Material half = gltf_material(gold, kEntry);
