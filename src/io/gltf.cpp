@@ -916,6 +916,18 @@ class Loader {
       m_reader.error(where, "no POSITION attribute");
       return std::nullopt;
     }
+    // A Draco primitive whose extension is not required may still lack the uncompressed
+    // fallback: its POSITION accessor then has neither data nor sparse values.
+    if (prim.extensions.count("KHR_draco_mesh_compression") &&
+        pos < int(m_model.accessors.size())) {
+      const tinygltf::Accessor& a = m_model.accessors[size_t(pos)];
+      if (a.bufferView < 0 && !a.sparse.isSparse) {
+        m_reader.error(where,
+                       "Draco-compressed, without uncompressed data (glint does not decode "
+                       "KHR_draco_mesh_compression)");
+        return std::nullopt;
+      }
+    }
     GltfGeometry g;
     g.mesh = mesh;
     g.primitive = p;

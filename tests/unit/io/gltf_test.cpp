@@ -94,14 +94,19 @@ class GltfTest : public ::testing::Test {
   // whose BIN chunk has `patch` applied at its offsets.
   std::string edited_box(const std::string& from, const std::string& to,
                          std::vector<std::pair<size_t, uint16_t>> patch = {}) {
+    return edited_box({{from, to}}, std::move(patch));
+  }
+  std::string edited_box(const std::vector<std::pair<std::string, std::string>>& edits,
+                         std::vector<std::pair<size_t, uint16_t>> patch = {}) {
     std::vector<unsigned char> b = read_bytes(kData + "Box/Box.glb");
     uint32_t json_len;
     std::memcpy(&json_len, &b[12], 4);
     std::string json(b.begin() + 20, b.begin() + 20 + json_len);
-    if (!from.empty()) {
+    for (const auto& [from, to] : edits) {
+      if (from.empty()) continue;
       const size_t at = json.find(from);
       EXPECT_NE(at, std::string::npos) << from;
-      json.replace(at, from.size(), to);
+      if (at != std::string::npos) json.replace(at, from.size(), to);
     }
     while (json.size() % 4) json += ' ';
     std::vector<unsigned char> bin(b.begin() + 20 + json_len, b.end());
@@ -485,6 +490,11 @@ TEST_F(GltfTest, CorruptRangesNameTheGltfElement) {
   p = edited_box(R"({"asset")", R"({"extensionsRequired":["KHR_draco_mesh_compression"],"asset")");
   EXPECT_EQ(only_error(p), p + ": extensionsRequired: extension \"KHR_draco_mesh_compression\" is "
                                "required and glint does not support it (compressed geometry)");
+  // Draco in use but not required, and no fallback data behind POSITION.
+  p = edited_box({{R"("mode":4,)", R"("mode":4,"extensions":{"KHR_draco_mesh_compression":{}},)"},
+                  {R"({"bufferView":1,"byteOffset":288,)", R"({)"}});
+  EXPECT_EQ(only_error(p), p + ": meshes[0].primitives[0]: Draco-compressed, without uncompressed "
+                               "data (glint does not decode KHR_draco_mesh_compression)");
   // A corrupt count fails at the range check, before anything is allocated for it.
   p = edited_box(R"("count":24)", R"("count":60000000)");
   EXPECT_EQ(only_error(p), p + ": accessors[1]: 60000000 elements at offset 0 need 720000000 "
