@@ -260,14 +260,16 @@ bool is_index_type(int t) {
 }
 
 // Which attribute an accessor is read for, and what it may hold.
+// Integer components (normalized or not, KHR_mesh_quantization) are accepted for all three;
+// 32-bit integers are not a glTF attribute type.
 struct AttributeRule {
   const char* semantic;
   int min_components, max_components;
-  bool integers_allowed;  // normalized or plain integer components (KHR_mesh_quantization)
+  const char* expected;  // the types allowed, for messages
 };
-constexpr AttributeRule kPosition{"POSITION", 3, 3, true};
-constexpr AttributeRule kNormal{"NORMAL", 3, 3, true};
-constexpr AttributeRule kColor{"COLOR_0", 3, 4, true};
+constexpr AttributeRule kPosition{"POSITION", 3, 3, "VEC3"};
+constexpr AttributeRule kNormal{"NORMAL", 3, 3, "VEC3"};
+constexpr AttributeRule kColor{"COLOR_0", 3, 4, "VEC3 or VEC4"};
 
 // A checked, contiguous run of `count` elements of `element_bytes` each, `stride` apart.
 struct Span {
@@ -372,17 +374,12 @@ class Reader {
     const std::string name = fmt::format("accessors[{}]", index);
     components = tinygltf::GetNumComponentsInType(uint32_t(a->type));
     if (components < rule.min_components || components > rule.max_components) {
-      error(name, fmt::format("{} must be {}, found {}", rule.semantic,
-                              rule.min_components == rule.max_components
-                                  ? type_name(rule.min_components == 3 ? TINYGLTF_TYPE_VEC3
-                                                                       : TINYGLTF_TYPE_SCALAR)
-                                  : "VEC3 or VEC4",
+      error(name, fmt::format("{} must be {}, found {}", rule.semantic, rule.expected,
                               type_name(a->type)));
       return false;
     }
     const int cb = component_bytes(a->componentType);
-    if (cb == 0 || a->componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT ||
-        (!rule.integers_allowed && a->componentType != TINYGLTF_COMPONENT_TYPE_FLOAT)) {
+    if (cb == 0 || a->componentType == TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT) {
       error(name,
             fmt::format("componentType {} is not valid for {}", a->componentType, rule.semantic));
       return false;

@@ -490,6 +490,9 @@ TEST_F(GltfTest, CorruptRangesNameTheGltfElement) {
   p = edited_box(R"({"asset")", R"({"extensionsRequired":["KHR_draco_mesh_compression"],"asset")");
   EXPECT_EQ(only_error(p), p + ": extensionsRequired: extension \"KHR_draco_mesh_compression\" is "
                                "required and glint does not support it (compressed geometry)");
+  p = edited_box(R"("count":24,"max":[1.0,1.0,1.0],"min":[-1.0,-1.0,-1.0],"type":"VEC3")",
+                 R"("count":24,"max":[1.0,1.0,1.0],"min":[-1.0,-1.0,-1.0],"type":"VEC2")");
+  EXPECT_EQ(only_error(p), p + ": accessors[1]: NORMAL must be VEC3, found VEC2");
   // Draco in use but not required, and no fallback data behind POSITION.
   p = edited_box({{R"("mode":4,)", R"("mode":4,"extensions":{"KHR_draco_mesh_compression":{}},)"},
                   {R"({"bufferView":1,"byteOffset":288,)", R"({)"}});

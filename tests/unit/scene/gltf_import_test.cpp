@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -195,6 +196,25 @@ TEST(GltfImport, MirroredNodeRendersFrontFacesOutward) {
   // face, which a wrong winding would show, gets the ambient 0.16 only.
   EXPECT_NEAR(centre_red(mirrored.objects), 1.0f, 1e-6);
   EXPECT_NEAR(centre_red(import(plain).objects), 1.0f, 1e-6);
+}
+
+TEST(GltfImport, FoxWithoutIndexBufferRenders) {
+  // Fitted into the unit cube around the origin (its own units are centimetre-like).
+  const io::GltfModel model = load(kData + "Fox/Fox.glb");
+  const WorldBounds b = world_bounds(import(model).objects);
+  const vec3 size = b.max - b.min;
+  GltfImportOptions o;
+  o.placement = glm::scale(mat4(1.0f), vec3(2.0f / std::max({size.x, size.y, size.z}))) *
+                glm::translate(mat4(1.0f), -(b.min + b.max) * 0.5f);
+  Scene scene;
+  scene.image.width = 32;
+  scene.image.height = 32;
+  scene.camera.position = vec3(3, 0, 0);  // from the side: the fox is longest along z
+  scene.lights.push_back(Light{});
+  scene.objects = import(model, o).objects;
+  const render::RenderResult r = render::render(scene, {});
+  EXPECT_EQ(r.stats.triangles, 576u);
+  EXPECT_GT(r.stats.covered_samples, 100u) << r.stats.covered_samples;  // of 1024
 }
 
 TEST(GltfImport, MissingNormalsAreFlatOrSmoothAsAsked) {
