@@ -203,6 +203,7 @@ GltfImport import_gltf(const io::GltfModel& model, const GltfImportOptions& opti
     o.normals = NormalsPolicy::normalize;
     o.loc = loc;
     out.objects.push_back(std::move(o));
+    out.object_material.push_back(inst.material);
   }
   if (colors_dropped)
     diags.warning(loc, fmt::format("{}: COLOR_0 vertex colours are not rendered yet; the "

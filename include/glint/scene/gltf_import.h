@@ -46,8 +46,9 @@ struct GltfCameraImport {
 };
 
 struct GltfImport {
-  std::vector<Object> objects;      // in the model's instance order
-  std::vector<Material> materials;  // one per glTF material, index-aligned (for overrides)
+  std::vector<Object> objects;       // in the model's instance order
+  std::vector<int> object_material;  // per object: its glTF material index, -1 for none
+  std::vector<Material> materials;   // one per glTF material, index-aligned (for overrides)
   std::vector<Light> lights;
   std::vector<GltfCameraImport> cameras;
   // Distinct meshes created: one per distinct primitive, plus one mirrored copy for each

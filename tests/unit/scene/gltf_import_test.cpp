@@ -93,6 +93,8 @@ TEST(GltfImport, TruckWorldBoundsMatchAHandComputation) {
   o.name_prefix = "truck";
   const GltfImport moved = import(load(kData + "CesiumMilkTruck/CesiumMilkTruck.glb"), o);
   EXPECT_EQ(moved.objects[4].name, "truck/Wheels.001/0");
+  // Body (truck, glass, window_trim), then the two wheels.
+  EXPECT_EQ(moved.object_material, (std::vector<int>{1, 2, 3, 0, 0}));
   const WorldBounds mb = world_bounds(moved.objects);
   EXPECT_NEAR(mb.min.x, 10.0 - 1.3960000276565552, 1e-5);
   EXPECT_NEAR(mb.max.x, 10.0 + 1.3960000276565552, 1e-5);
