@@ -16,7 +16,7 @@ foreach(dir ${unit_dirs})
       target_compile_definitions(test_${module} PRIVATE
         GLINT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
         GLINT_BINARY_DIR="${PROJECT_BINARY_DIR}"
-        GLINT_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared"
+        GLINT_SHARED_DIR="${GLINT_SHARED_DIR}"
         GLINT_EXE="$<TARGET_FILE:glint>"
         GLINT_GLREF_EXE="$<IF:$<BOOL:${GLINT_HAVE_GLREF}>,${PROJECT_BINARY_DIR}/glref/glref,>")
       add_dependencies(test_${module} glint)
