@@ -3,8 +3,10 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cctype>
 
 #include "glint/core/source_manager.h"
+#include "glint/core/utf8.h"
 
 namespace glint {
 
@@ -19,18 +21,6 @@ constexpr uint32_t kMaxEchoColumns = 100;
 // How much of the line before the caret the window keeps.
 constexpr uint32_t kEchoContext = 40;
 static_assert(kEchoContext < kMaxEchoColumns);
-
-// Length of the UTF-8 sequence starting at s[i], or 0 when the bytes there are not valid UTF-8.
-size_t utf8_sequence_length(std::string_view s, size_t i) {
-  auto b = static_cast<unsigned char>(s[i]);
-  size_t n = b < 0x80 ? 1 : (b >> 5) == 0x6 ? 2 : (b >> 4) == 0xe ? 3 : (b >> 3) == 0x1e ? 4 : 0;
-  if (n == 0 || i + n > s.size()) return 0;
-  for (size_t k = 1; k < n; ++k) {
-    if ((static_cast<unsigned char>(s[i + k]) & 0xc0) != 0x80) return 0;
-  }
-  if (n == 2 && b < 0xc2) return 0;  // overlong
-  return n;
-}
 
 // A source line made printable: tabs expanded, control characters and invalid UTF-8 bytes
 // shown as '?'. `columns[i]` is the display column (0-based) of byte i; columns[size] = end.
@@ -56,7 +46,7 @@ DisplayLine make_display_line(std::string_view line) {
       ++i;
       continue;
     }
-    size_t n = utf8_sequence_length(line, i);
+    size_t n = utf8_length(line, i);
     if (n <= 1 && (b < 0x20 || b == 0x7f || n == 0)) {
       d.columns[i] = col;
       d.offsets.push_back(d.text.size());
@@ -218,24 +208,39 @@ namespace {
 
 // Words longer than this are not compared: the quadratic table must stay small.
 constexpr size_t kMaxMatchLength = 64;
+// A shorter word found inside a candidate is a coincidence, not a hint ("on" in "none").
+constexpr size_t kMinContainedLength = 3;
+
+std::string ascii_lower(std::string_view s) {
+  std::string out(s);
+  for (char& c : out) c = char(std::tolower(static_cast<unsigned char>(c)));
+  return out;
+}
 
 }  // namespace
 
-std::string closest_match(const std::string& word, const std::vector<std::string>& candidates) {
+std::string suggest(std::string_view word, const std::vector<std::string>& candidates) {
   if (word.empty() || word.size() > kMaxMatchLength) return {};
+  const std::string key = ascii_lower(word);
   // Allow about one edit per three characters, at least one.
-  size_t limit = std::max<size_t>(1, word.size() / 3);
-  std::string best;
+  const size_t limit = std::max<size_t>(1, word.size() / 3);
+  const std::string* best = nullptr;
   size_t best_distance = limit + 1;
   for (const std::string& c : candidates) {
     if (c == word || c.size() > kMaxMatchLength) continue;
-    size_t dist = edit_distance(word, c);
+    const size_t dist = edit_distance(key, ascii_lower(c));
     if (dist < best_distance) {
       best_distance = dist;
-      best = c;
+      best = &c;
     }
   }
-  return best;
+  if (best) return *best;
+  if (key.size() < kMinContainedLength) return {};
+  if (std::find(candidates.begin(), candidates.end(), word) != candidates.end()) return {};
+  for (const std::string& c : candidates) {
+    if (ascii_lower(c).find(key) != std::string::npos) return c;
+  }
+  return {};
 }
 
 }  // namespace glint

@@ -6,6 +6,8 @@
 #include <cmath>
 #include <string_view>
 
+#include "glint/core/utf8.h"
+
 namespace glint::parse {
 
 std::string describe(const Token& t) {
@@ -44,36 +46,6 @@ bool is_ident_char(char c) {
 }
 bool is_digit(char c) {
   return c >= '0' && c <= '9';
-}
-
-// Decodes the UTF-8 sequence at s[i]; returns its length (0 when invalid) and the code point.
-size_t decode_utf8(std::string_view s, size_t i, uint32_t& cp) {
-  auto b = static_cast<unsigned char>(s[i]);
-  size_t n;
-  if (b < 0x80) {
-    cp = b;
-    return 1;
-  } else if ((b >> 5) == 0x6) {
-    n = 2;
-    cp = b & 0x1f;
-  } else if ((b >> 4) == 0xe) {
-    n = 3;
-    cp = b & 0x0f;
-  } else if ((b >> 3) == 0x1e) {
-    n = 4;
-    cp = b & 0x07;
-  } else {
-    return 0;
-  }
-  if (i + n > s.size()) return 0;
-  for (size_t k = 1; k < n; ++k) {
-    auto c = static_cast<unsigned char>(s[i + k]);
-    if ((c & 0xc0) != 0x80) return 0;
-    cp = (cp << 6) | (c & 0x3f);
-  }
-  static constexpr uint32_t kMin[5] = {0, 0, 0x80, 0x800, 0x10000};
-  if (cp < kMin[n] || cp > 0x10ffff || (cp >= 0xd800 && cp <= 0xdfff)) return 0;
-  return n;
 }
 
 class Lexer {
@@ -217,7 +189,7 @@ class Lexer {
       ++m_pos;
       return;
     }
-    uint32_t cp = 0;
+    char32_t cp = 0;
     size_t n = decode_utf8(m_text, m_pos, cp);
     if (n == 0) {
       m_diags.error(loc_at(start, 1), fmt::format("invalid UTF-8 byte 0x{:02X}", b),
@@ -232,7 +204,7 @@ class Lexer {
     } else if (cp < 0x80) {
       m_diags.error(loc_at(start, n), fmt::format("unexpected character '{}'", char(cp)));
     } else {
-      m_diags.error(loc_at(start, n), fmt::format("unexpected character U+{:04X}", cp),
+      m_diags.error(loc_at(start, n), fmt::format("unexpected character U+{:04X}", uint32_t(cp)),
                     "non-ASCII text is allowed only in strings and comments");
     }
   }
@@ -294,7 +266,7 @@ class Lexer {
         ++m_pos;
         continue;
       }
-      uint32_t cp = 0;
+      char32_t cp = 0;
       size_t n = decode_utf8(m_text, m_pos, cp);
       if (n == 0) {
         m_diags.error(loc_at(m_pos, 1), fmt::format("invalid UTF-8 byte 0x{:02X} in string", b),

@@ -26,7 +26,7 @@ std::string a_block(std::string_view name) {
 
 // Keeps hints short: the list of keys is shown only when no close match exists.
 std::string key_hint(const std::string& word, const BlockSchema& schema) {
-  std::string best = closest_match(word, schema.key_names());
+  std::string best = suggest(word, schema.key_names());
   if (!best.empty()) return fmt::format("did you mean \"{}\"?", best);
   std::string all;
   for (const std::string& k : schema.key_names()) {
@@ -489,7 +489,7 @@ class FileParser {
       if (t.kind == TokenKind::eof || t.kind == TokenKind::rbrace) return;
       if (t.kind == TokenKind::identifier &&
           (schema.find(t.text) || (m_pos > start && first_on_line(m_pos)) ||
-           !closest_match(t.text, schema.key_names()).empty())) {
+           !suggest(t.text, schema.key_names()).empty())) {
         return;
       }
       skip_one();

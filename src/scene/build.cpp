@@ -151,7 +151,7 @@ class Builder {
       uint32_t file = m_sources.add("<--set>", o.name + "=" + o.value_text);
       FileLoc name_loc{file, 1, 1, uint32_t(std::max<size_t>(o.name.size(), 1))};
       if (!m_declared_params.count(o.name)) {
-        std::string best = closest_match(o.name, declared_names());
+        std::string best = suggest(o.name, declared_names());
         std::string hint =
             !best.empty() ? fmt::format("did you mean \"{}\"?", best)
             : m_declared_params.empty()
@@ -206,7 +206,7 @@ class Builder {
                         "move the param line above its first use");
           m_diags.note(d->second, "defined here");
         } else {
-          std::string best = closest_match(v.text, declared_names());
+          std::string best = suggest(v.text, declared_names());
           m_diags.error(v.loc, fmt::format("undefined parameter \"${}\"", v.text),
                         best.empty() ? "define it with `param " + v.text + " = VALUE`"
                                      : fmt::format("did you mean \"${}\"?", best));
@@ -400,7 +400,7 @@ class Builder {
     for (size_t i = 0; i < words.size(); ++i) {
       if (words[i] == v.text) return i;
     }
-    std::string best = closest_match(v.text, words);
+    std::string best = suggest(v.text, words);
     m_diags.error(v.loc, fmt::format("unknown {} \"{}\"", what, v.text),
                   best.empty() ? fmt::format("expected one of: {}", quoted_list(words))
                                : fmt::format("did you mean \"{}\"?", best));
@@ -770,7 +770,7 @@ class Builder {
     for (const PendingMaterial& p : m_pending) {
       auto it = m_materials.find(p.name);
       if (it == m_materials.end()) {
-        std::string best = closest_match(p.name, names);
+        std::string best = suggest(p.name, names);
         m_diags.error(p.loc, fmt::format("unknown material \"{}\"", p.name),
                       !best.empty()   ? fmt::format("did you mean \"{}\"?", best)
                       : names.empty() ? "define it with `material NAME { ... }`"

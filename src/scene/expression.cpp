@@ -2,11 +2,13 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <array>
 #include <charconv>
 #include <cmath>
 
 #include "glint/core/diagnostic.h"
+#include "glint/core/utf8.h"
 
 namespace glint::scene {
 
@@ -119,8 +121,7 @@ class Parser {
     } else if (is_digit(m_text[at]) || m_text[at] == '.') {
       while (end < m_text.size() && (is_ident_char(m_text[end]) || m_text[end] == '.')) ++end;
     } else if (static_cast<unsigned char>(m_text[at]) >= 0x80) {
-      ++end;  // a whole UTF-8 sequence: its continuation bytes are 10xxxxxx
-      while (end < m_text.size() && (static_cast<unsigned char>(m_text[end]) & 0xC0) == 0x80) ++end;
+      end += std::max<size_t>(utf8_length(m_text, at), 1);  // a whole sequence, or one bad byte
     } else {
       ++end;
     }
@@ -347,11 +348,10 @@ class Parser {
           hint = fmt::format("did you mean \"{}\"?", char(name[0] - 'A' + 'a'));
         } else if (name == "e") {
           hint = "write exp(1) for e";
-        } else if (std::string best = name.size() > 1 ? closest_match(name, {"x", "z", "pi"}) : "";
+        } else if (std::string best = name.size() > 1 ? suggest(name, {"x", "z", "pi"}) : "";
                    !best.empty()) {
           hint = fmt::format("did you mean \"{}\"?", best);
-        } else if (std::string fn = closest_match(name, Expression::function_names());
-                   !fn.empty()) {
+        } else if (std::string fn = suggest(name, Expression::function_names()); !fn.empty()) {
           hint = fmt::format("did you mean \"{}(...)\"?", fn);
         } else {
           hint = "the variables are x and z, both in [-1, 1]; the constant is pi";
@@ -364,7 +364,7 @@ class Parser {
     }
     const Function* fn = find_function(name);
     if (!fn) {
-      std::string best = closest_match(name, Expression::function_names());
+      std::string best = suggest(name, Expression::function_names());
       std::string hint = !best.empty() ? fmt::format("did you mean \"{}\"?", best)
                          : name == "x" || name == "z" || name == "pi"
                              ? fmt::format(

@@ -55,8 +55,18 @@ std::string format_diagnostic(const Diagnostic& d, const SourceManager& sources)
 // All diagnostics, plus a final "N errors generated." line when more than the cap occurred.
 std::string format_diagnostics(const Diagnostics& d, const SourceManager& sources);
 
-// Closest candidate by edit distance, for "did you mean" hints; empty when none is close.
-std::string closest_match(const std::string& word, const std::vector<std::string>& candidates);
+// The one "did you mean" heuristic: the candidate closest to `word`, or empty when none is
+// close. Compared without regard to case; close means within about one edit per three
+// characters (at least one). When nothing is that close, a candidate that contains a word of
+// three or more characters ("aces" in "ACES 1.0 - SDR Video") is the answer, unless `word`
+// itself is a candidate. A candidate spelled exactly as `word` is never suggested.
+std::string suggest(std::string_view word, const std::vector<std::string>& candidates);
+
+// The former name of suggest(), kept for callers outside core until they move.
+inline std::string closest_match(const std::string& word,
+                                 const std::vector<std::string>& candidates) {
+  return suggest(word, candidates);
+}
 
 // Optimal string alignment distance (Levenshtein plus adjacent transpositions).
 size_t edit_distance(std::string_view a, std::string_view b);
