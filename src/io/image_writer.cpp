@@ -1,4 +1,4 @@
-// The one file that talks to OpenImageIO: OIIO's bool + geterror() become glint::Error here.
+// Writes through OpenImageIO: OIIO's bool + geterror() become glint::Error here.
 #include "glint/io/image_writer.h"
 
 #include <OpenImageIO/imageio.h>
@@ -17,6 +17,7 @@
 
 #include "glint/core/error.h"
 #include "glint/core/version.h"
+#include "io/oiio_error.h"
 
 namespace glint::io {
 
@@ -200,30 +201,6 @@ class TempFile {
   std::string m_path;
 };
 
-// The object's error, else OIIO's global one (create/open failures leave it there).
-template <typename T>
-std::string oiio_error(const T* object) {
-  std::string e = object ? object->geterror() : std::string();
-  if (e.empty()) e = OIIO::geterror();
-  while (!e.empty() && (e.back() == '\n' || e.back() == ' ')) e.pop_back();
-  return e.empty() ? "unknown OpenImageIO error" : e;
-}
-
-PixelType pixel_type_of(OIIO::TypeDesc t) {
-  if (t == OIIO::TypeDesc::UINT8) return PixelType::uint8;
-  if (t == OIIO::TypeDesc::UINT16) return PixelType::uint16;
-  if (t == OIIO::TypeDesc::HALF) return PixelType::half;
-  return PixelType::float32;  // float, and anything glint does not write
-}
-
-std::unique_ptr<OIIO::ImageInput> open_input(const std::string& path) {
-  std::error_code ec;
-  if (!fs::exists(path, ec)) throw Error("cannot read " + quoted(path) + ": no such file");
-  auto in = OIIO::ImageInput::open(path);
-  if (!in) throw Error("cannot read " + quoted(path) + ": " + oiio_error(in.get()));
-  return in;
-}
-
 }  // namespace
 
 bool is_supported_extension(const std::string& path) {
@@ -355,38 +332,6 @@ void write_image(const std::string& path, const FloatImage& img, const WriteOpti
                 " to it: " + ec.message());
   }
   tmp.release();
-}
-
-FloatImage read_image(const std::string& path) {
-  auto in = open_input(path);
-  const OIIO::ImageSpec& spec = in->spec();
-  FloatImage img;
-  img.width = spec.width;
-  img.height = spec.height;
-  img.channel_names = spec.channelnames;
-  img.pixels.resize(size_t(spec.width) * size_t(spec.height) * size_t(spec.nchannels));
-  if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, img.pixels.data())) {
-    throw Error("cannot read " + quoted(path) + ": " + oiio_error(in.get()));
-  }
-  in->close();
-  return img;
-}
-
-ImageFileInfo read_image_info(const std::string& path) {
-  auto in = open_input(path);
-  const OIIO::ImageSpec& spec = in->spec();
-  ImageFileInfo info;
-  info.width = spec.width;
-  info.height = spec.height;
-  info.channel_names = spec.channelnames;
-  info.type = pixel_type_of(spec.channelformats.empty() ? spec.format : spec.channelformats[0]);
-  for (const OIIO::ParamValue& p : spec.extra_attribs) {
-    if (p.type() == OIIO::TypeDesc::STRING) {
-      info.metadata.emplace_back(p.name().string(), p.get_string());
-    }
-  }
-  in->close();
-  return info;
 }
 
 }  // namespace glint::io

@@ -232,6 +232,7 @@ class Lexer {
           continue;  // reported as unterminated on the next turn
         }
         char e = m_text[m_pos + 1];
+        const size_t before = value.size();
         switch (e) {
           case '"':
             value += '"';
@@ -251,6 +252,7 @@ class Lexer {
             ok = false;
             break;
         }
+        if (value.size() > before) t.escapes.push_back(uint32_t(before));
         m_pos += 2;
         continue;
       }

@@ -301,6 +301,8 @@ class FileParser {
         return v;
       case TokenKind::string:
         v.kind = ast::ValueKind::string;
+        v.text_loc = FileLoc{t.loc.file, t.loc.line, t.loc.column + 1, uint32_t(t.text.size())};
+        v.escapes = t.escapes;
         break;
       case TokenKind::identifier:
         v.kind = ast::ValueKind::identifier;

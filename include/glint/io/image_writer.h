@@ -1,8 +1,8 @@
-// Writes and reads image files with OpenImageIO. The format comes from the extension: EXR keeps
-// every channel as half or float; PNG, TIFF and JPEG get the R, G, B channels only, quantised
-// like OIIO does (NaN -> 0, else clamp(roundf(x * max))). Writes are atomic: a temporary file
-// in the destination's directory, then a rename. Does not colour-convert; pixels are written
-// as given.
+// Writes image files with OpenImageIO (io/image_reader.h reads them). The format comes from the
+// extension: EXR keeps every channel as half or float; PNG, TIFF and JPEG get the R, G, B channels
+// only, quantised like OIIO does (NaN -> 0, else clamp(roundf(x * max))). Writes are atomic: a
+// temporary file in the destination's directory, then a rename. Does not colour-convert; pixels are
+// written as given.
 #pragma once
 
 #include <optional>
@@ -46,17 +46,7 @@ const char* to_string(PixelType type);
 // failure no file is created and an existing destination is untouched.
 void write_image(const std::string& path, const FloatImage& img, const WriteOptions& options);
 
-// Reads every channel as float (integer files scaled to 0..1). Throws glint::Error.
-FloatImage read_image(const std::string& path);
-
-// What a file stores, without the pixels: for tests and tools.
-struct ImageFileInfo {
-  int width = 0;
-  int height = 0;
-  std::vector<std::string> channel_names;
-  PixelType type = PixelType::float32;                        // of the first channel
-  std::vector<std::pair<std::string, std::string>> metadata;  // the string attributes
-};
-ImageFileInfo read_image_info(const std::string& path);
-
 }  // namespace glint::io
+
+// Callers that write images and read them back (tests, tools) get the reader with the writer.
+#include "glint/io/image_reader.h"  // IWYU pragma: export

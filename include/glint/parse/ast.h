@@ -23,6 +23,12 @@ struct Value {
   bool is_integer = false;      // number written without '.', exponent or unit
   std::string text;             // string contents, identifier, or param name (without '$')
   std::vector<Value> elements;  // vector: `[a b c]`
+  // string: where `text` is spelled (the byte after the opening quote), and the offsets in
+  // `text` of the bytes written as two-byte escapes (`\n`), so that a location inside the
+  // string needs no second look at the source. kNoLoc when the text is not spelled at `loc`
+  // (a $parameter's value at its use).
+  FileLoc text_loc = kNoLoc;
+  std::vector<uint32_t> escapes;
 };
 
 struct Block;

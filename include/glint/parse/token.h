@@ -2,7 +2,9 @@
 // Does not know which keys exist (parse/schema.h) or what values mean (scene/build).
 #pragma once
 
+#include <cstdint>
 #include <string>
+#include <vector>
 
 #include "glint/core/file_loc.h"
 #include "glint/parse/ast.h"
@@ -28,7 +30,8 @@ struct Token {
   std::string text;  // identifier, string contents, param name
   double number = 0.0;
   ast::Unit unit = ast::Unit::none;
-  bool is_integer = false;  // written without '.', exponent or unit
+  bool is_integer = false;        // written without '.', exponent or unit
+  std::vector<uint32_t> escapes;  // string: offsets in `text` of bytes written as escapes
 };
 
 // How a token is named in messages: `number 4`, `identifier foo`, `'{'`, `end of file`.

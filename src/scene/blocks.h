@@ -1,0 +1,40 @@
+// One builder per block of a scene file, each in its own file and each reading its entries
+// through an EntryReader: image_block.cpp (image, lighting, ambient), camera_block.cpp,
+// light_block.cpp, material_block.cpp, object_block.cpp (with transforms), geometry.cpp
+// (procedural shapes and mesh), heightfield.cpp, output_block.cpp. Private to scene/.
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "glint/geom/mesh.h"
+#include "glint/geom/primitives.h"
+#include "glint/parse/ast.h"
+#include "scene/build_context.h"
+
+namespace glint::scene {
+
+void build_image(const ast::Entry& block, BuildContext& cx);
+void build_lighting(const ast::Entry& block, BuildContext& cx);
+void build_camera(const ast::Entry& block, BuildContext& cx);
+void build_light(const ast::Entry& block, BuildContext& cx);
+void build_named_material(const ast::Entry& block, BuildContext& cx);
+void build_object(const ast::Entry& block, BuildContext& cx);
+void build_output(const ast::Entry& block, BuildContext& cx);
+
+// The material of a `material NAME { ... }` or inline `material { ... }` block.
+MaterialDef material_block(const ast::Entry& block, const std::string& name, BuildContext& cx);
+// Gives each object its `material NAME`, once every named material is known.
+void resolve_materials(BuildContext& cx);
+// A warning at each `back` material when the light model is one-sided (it is never used).
+void report_unused_back_materials(BuildContext& cx);
+
+// True for the keys of an object that give its geometry (icosphere, ..., heightfield, mesh).
+bool is_geometry(std::string_view key);
+// The mesh of geometry entry `g`, or null after an error. `flat` says the object is shaded
+// with face normals, so keys that only shape vertex normals have no effect.
+std::shared_ptr<const geom::Mesh> build_geometry(const ast::Entry& g, geom::SphereNormals sn,
+                                                 bool flat, BuildContext& cx);
+std::shared_ptr<const geom::Mesh> build_heightfield(const ast::Entry& g, BuildContext& cx);
+
+}  // namespace glint::scene

@@ -1,0 +1,66 @@
+// What the block builders share while one document is built: the diagnostics, the typed value
+// reader, the parameters, the scene being filled, the names seen so far and the mesh cache.
+// Private to scene/.
+#pragma once
+
+#include <functional>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "glint/core/diagnostic.h"
+#include "glint/core/source_manager.h"
+#include "glint/geom/mesh.h"
+#include "glint/parse/ast.h"
+#include "glint/scene/build.h"
+#include "glint/scene/scene.h"
+#include "scene/params.h"
+#include "scene/values.h"
+
+namespace glint::scene {
+
+struct MaterialDef {
+  Material front;
+  std::optional<Material> back;
+  FileLoc loc;
+  FileLoc back_loc = kNoLoc;  // of the `back` key, when there is one
+};
+
+// `material NAME` on an object, resolved once every named material is known.
+struct PendingMaterial {
+  size_t object;
+  std::string name;
+  FileLoc loc;
+};
+
+struct BuildContext {
+  BuildContext(const ast::Document& doc, const LoadOptions& options, SourceManager& source_files,
+               Diagnostics& diagnostics)
+      : sources(source_files),
+        diags(diagnostics),
+        values(diagnostics),
+        params(doc, options, source_files, diagnostics) {}
+
+  // The mesh stored under `key`, made by `make` the first time: identical geometry is
+  // tessellated and stored once.
+  std::shared_ptr<const geom::Mesh> cached(const std::string& key,
+                                           const std::function<geom::Mesh()>& make);
+
+  SourceManager& sources;
+  Diagnostics& diags;
+  Values values;
+  Params params;
+  Scene scene;
+  std::map<std::string, FileLoc> light_names;
+  std::map<std::string, FileLoc> object_names;
+  std::map<std::string, MaterialDef> materials;
+  std::vector<PendingMaterial> pending;
+  std::vector<FileLoc> back_materials;  // every `back` key, for the one-sided warning
+  std::map<std::string, std::shared_ptr<const geom::Mesh>> meshes;
+  uint64_t frame_triangles = 0;
+  bool reported_frame_budget = false;
+};
+
+}  // namespace glint::scene
