@@ -83,7 +83,7 @@ constexpr BlockSchema kMesh{"mesh", kMeshKeys};
 
 constexpr std::array kObjectKeys{
     KeySpec{"icosphere", 1, none, nullptr, "icosphere SUBDIV"},
-    KeySpec{"sphere_normals", 1, none, nullptr, "sphere_normals exact|averaged"},
+    KeySpec{"sphere_normals", 1, none, nullptr, "sphere_normals averaged|exact"},
     KeySpec{"uv_sphere", 1, none, nullptr, "uv_sphere [SEGMENTS RINGS]"},
     KeySpec{"cube", 1, none, nullptr, "cube SUBDIV"},
     KeySpec{"plane", 1, none, nullptr, "plane SUBDIV"},
@@ -100,7 +100,7 @@ constexpr std::array kObjectKeys{
     KeySpec{"matrix", 1, none, nullptr, "matrix [16 numbers, column-major]", true},
     KeySpec{"material", 1, instead, &kMaterial, "material NAME | material { ... }"},
     KeySpec{"shading", 1, none, nullptr, "shading flat|flat_provoking|gouraud|phong|blinn_phong"},
-    KeySpec{"cull", 1, none, nullptr, "cull back|front|none"},
+    KeySpec{"cull", 1, none, nullptr, "cull none|back|front"},
     KeySpec{"normals", 1, none, nullptr, "normals normalize|rescale|none"},
 };
 constexpr BlockSchema kObject{"object", kObjectKeys};

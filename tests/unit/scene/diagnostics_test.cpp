@@ -62,7 +62,10 @@ TEST_P(DiagnosticsCase, MatchesExpected) {
   std::string actual = format_diagnostics(diags, sm);
   fs::current_path(old_cwd);
 
-  EXPECT_FALSE(scene) << "every diagnostics case must fail";
+  // A case whose diagnostics are warnings only loads; every other case fails.
+  const bool errors = diags.has_errors();
+  EXPECT_EQ(bool(scene), !errors) << "a scene loads exactly when it has no errors";
+  EXPECT_FALSE(diags.items().empty()) << "every diagnostics case reports something";
   fs::path expected_path = root / (rel + ".expected");
   if (const char* update = std::getenv("GLINT_UPDATE_EXPECTED"); update && *update == '1') {
     std::ofstream(expected_path, std::ios::binary) << actual;
