@@ -19,6 +19,21 @@ std::shared_ptr<const geom::Mesh> BuildContext::cached(const std::string& key,
   return mesh;
 }
 
+std::optional<ast::Value> BuildContext::header_value(const ast::Entry& e, size_t i) {
+  if (e.malformed || i >= e.values.size()) return std::nullopt;
+  ast::Value v = e.values[i];
+  if (!params.substitute(v)) return std::nullopt;
+  return v;
+}
+
+void BuildContext::claim_name(std::map<std::string, FileLoc>& names, const std::string& name,
+                              FileLoc loc, std::string_view what) {
+  auto [it, inserted] = names.emplace(name, loc);
+  if (inserted) return;
+  diags.error(loc, fmt::format("duplicate {} name \"{}\"", what, name));
+  diags.note(it->second, "first defined here");
+}
+
 namespace {
 
 void top_level(const ast::Entry& e, EntryReader& r, BuildContext& cx) {

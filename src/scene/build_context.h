@@ -43,6 +43,15 @@ struct BuildContext {
         values(diagnostics),
         params(doc, options, source_files, diagnostics) {}
 
+  // Value `i` of entry `e` itself (a block's header: `light NAME TYPE`, `icosphere 3`) with
+  // its $parameters substituted; nullopt when the parser reported `e`, or after an error.
+  std::optional<ast::Value> header_value(const ast::Entry& e, size_t i);
+
+  // Records `name` (of a light or object, `what`) in `names`: an error with a note at the
+  // first definition when it is already there.
+  void claim_name(std::map<std::string, FileLoc>& names, const std::string& name, FileLoc loc,
+                  std::string_view what);
+
   // The mesh stored under `key`, made by `make` the first time: identical geometry is
   // tessellated and stored once.
   std::shared_ptr<const geom::Mesh> cached(const std::string& key,

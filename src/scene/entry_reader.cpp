@@ -35,10 +35,7 @@ const ast::Entry* EntryReader::find(std::string_view key) const {
 
 std::optional<ast::Value> EntryReader::value(const ast::Entry& e, size_t i) {
   use(e);
-  if (e.malformed || i >= e.values.size()) return std::nullopt;
-  ast::Value v = e.values[i];
-  if (!m_cx.params.substitute(v)) return std::nullopt;
-  return v;
+  return m_cx.header_value(e, i);
 }
 
 void EntryReader::use(const ast::Entry& e) {

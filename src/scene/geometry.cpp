@@ -44,6 +44,45 @@ std::optional<std::vector<uint32_t>> indices(const ast::Value& v, BuildContext& 
   return idx;
 }
 
+// Checks a mesh whose keys each read without error: indices in range, one normal per
+// position and none zero (normalised here), no smoothing keys beside given normals.
+bool consistent(const ast::Entry& g, const std::vector<vec3>& positions,
+                const std::vector<uint32_t>& idx, std::optional<std::vector<vec3>>& normals,
+                const ast::Entry* normals_e, const ast::Entry* smoothing_e, BuildContext& cx) {
+  for (uint32_t i : idx) {
+    if (i >= positions.size()) {
+      cx.diags.error(g.loc,
+                     fmt::format("mesh index {} is out of range: the mesh has {} "
+                                 "positions",
+                                 i, positions.size()),
+                     "indices start at 0");
+      return false;
+    }
+  }
+  if (!normals) return true;
+  if (normals->size() != positions.size()) {
+    cx.diags.error(
+        normals_e->loc,
+        fmt::format("mesh has {} normals for {} positions", normals->size(), positions.size()),
+        "give one normal per position, or leave normals out to compute them");
+    return false;
+  }
+  if (smoothing_e) {
+    cx.diags.error(smoothing_e->loc,
+                   fmt::format("\"{}\" has no effect when normals are given", smoothing_e->key),
+                   "remove it, or remove normals to have them computed");
+    return false;
+  }
+  for (vec3& n : *normals) {
+    if (glm::length(n) == 0.0f) {
+      cx.diags.error(normals_e->loc, "mesh normals must not be zero vectors");
+      return false;
+    }
+    n = glm::normalize(n);
+  }
+  return true;
+}
+
 std::shared_ptr<const geom::Mesh> build_mesh(const ast::Entry& g, bool flat, BuildContext& cx) {
   Values& val = cx.values;
   std::optional<std::vector<vec3>> positions, normals;
@@ -96,39 +135,7 @@ std::shared_ptr<const geom::Mesh> build_mesh(const ast::Entry& g, bool flat, Bui
     cx.diags.error(g.loc, "mesh has no indices", "add indices [I J K ...], 3 per triangle");
     ok = false;
   }
-  if (!ok) return nullptr;
-  for (uint32_t i : *idx) {
-    if (i >= positions->size()) {
-      cx.diags.error(g.loc,
-                     fmt::format("mesh index {} is out of range: the mesh has {} "
-                                 "positions",
-                                 i, positions->size()),
-                     "indices start at 0");
-      return nullptr;
-    }
-  }
-  if (normals) {
-    if (normals->size() != positions->size()) {
-      cx.diags.error(
-          normals_e->loc,
-          fmt::format("mesh has {} normals for {} positions", normals->size(), positions->size()),
-          "give one normal per position, or leave normals out to compute them");
-      return nullptr;
-    }
-    if (smoothing_e) {
-      cx.diags.error(smoothing_e->loc,
-                     fmt::format("\"{}\" has no effect when normals are given", smoothing_e->key),
-                     "remove it, or remove normals to have them computed");
-      return nullptr;
-    }
-    for (vec3& n : *normals) {
-      if (glm::length(n) == 0.0f) {
-        cx.diags.error(normals_e->loc, "mesh normals must not be zero vectors");
-        return nullptr;
-      }
-      n = glm::normalize(n);
-    }
-  }
+  if (!ok || !consistent(g, *positions, *idx, normals, normals_e, smoothing_e, cx)) return nullptr;
   if (flat) {
     // Flat shading lights each triangle with its face normal.
     for (const ast::Entry* e : {normals_e, smoothing_e}) {
@@ -160,9 +167,9 @@ std::shared_ptr<const geom::Mesh> build_geometry(const ast::Entry& g, geom::Sphe
   if (g.key == "heightfield") return build_heightfield(g, cx);
   if (g.key == "mesh") return build_mesh(g, flat, cx);
   Values& val = cx.values;
-  if (g.malformed || g.values.empty()) return nullptr;
-  ast::Value v = g.values[0];
-  if (!cx.params.substitute(v)) return nullptr;
+  const std::optional<ast::Value> header = cx.header_value(g, 0);
+  if (!header) return nullptr;
+  const ast::Value& v = *header;
   if (g.key == "icosphere") {
     auto n = val.integer(v, "icosphere", 0, kMaxIcosphereSubdiv);
     if (!n) return nullptr;

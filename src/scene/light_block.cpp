@@ -90,20 +90,15 @@ void cutoff(const ast::Value& v, Light& l, BuildContext& cx) {
 void build_light(const ast::Entry& block, BuildContext& cx) {
   if (block.malformed || block.values.size() != 2) return;
   Values& val = cx.values;
-  EntryReader header(std::span(&block, 1), "the light", cx);
   Light l;
   l.loc = block.loc;
-  auto name_v = header.value(block, 0);
-  auto type_v = header.value(block, 1);
+  auto name_v = cx.header_value(block, 0);
+  auto type_v = cx.header_value(block, 1);
   std::optional<std::string> name = name_v ? val.name_value(*name_v, "light") : std::nullopt;
   std::optional<LightType> type = type_v ? val.choice(*type_v, kLightTypeWords) : std::nullopt;
   if (name) {
     l.name = *name;
-    auto [it, inserted] = cx.light_names.emplace(*name, name_v->loc);
-    if (!inserted) {
-      cx.diags.error(name_v->loc, fmt::format("duplicate light name \"{}\"", *name));
-      cx.diags.note(it->second, "first defined here");
-    }
+    cx.claim_name(cx.light_names, *name, name_v->loc, "light");
   }
   if (!type) return;
   l.type = *type;

@@ -51,16 +51,15 @@ MaterialDef material_block(const ast::Entry& block, const std::string& name, Bui
 }
 
 void build_named_material(const ast::Entry& block, BuildContext& cx) {
-  if (block.malformed || block.values.empty()) return;
-  ast::Value v = block.values[0];
-  if (!cx.params.substitute(v)) return;
-  auto name = cx.values.name_value(v, "material");
+  const std::optional<ast::Value> v = cx.header_value(block, 0);
+  if (!v) return;
+  auto name = cx.values.name_value(*v, "material");
   if (!name) return;
   MaterialDef def = material_block(block, *name, cx);
-  def.loc = v.loc;
+  def.loc = v->loc;
   auto [it, inserted] = cx.materials.emplace(*name, def);
   if (!inserted) {
-    cx.diags.error(v.loc, fmt::format("duplicate material name \"{}\"", *name));
+    cx.diags.error(v->loc, fmt::format("duplicate material name \"{}\"", *name));
     cx.diags.note(it->second.loc, "first defined here");
   }
 }

@@ -97,15 +97,10 @@ void build_object(const ast::Entry& block, BuildContext& cx) {
   Values& val = cx.values;
   Object o;
   o.loc = block.loc;
-  ast::Value name_v = block.values[0];
-  if (cx.params.substitute(name_v)) {
-    if (auto name = val.name_value(name_v, "object")) {
+  if (const std::optional<ast::Value> name_v = cx.header_value(block, 0)) {
+    if (auto name = val.name_value(*name_v, "object")) {
       o.name = *name;
-      auto [it, inserted] = cx.object_names.emplace(*name, name_v.loc);
-      if (!inserted) {
-        cx.diags.error(name_v.loc, fmt::format("duplicate object name \"{}\"", *name));
-        cx.diags.note(it->second, "first defined here");
-      }
+      cx.claim_name(cx.object_names, *name, name_v->loc, "object");
     }
   }
   const size_t errors_before = cx.diags.error_count();

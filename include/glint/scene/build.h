@@ -1,9 +1,11 @@
 // Turns a parsed document into the immutable Scene: checks every key's type, arity and range,
 // resolves parameters (with --set overrides) and material names, bakes transforms and
-// tessellates geometry through geom/. Reports every mistake it finds, not only the first.
-// Does not read scene files or parse scene text (parse/ does), apart from lexing override
-// values, parsing heightfield expressions (scene/expression.h) and reading heightfield images
-// (through io/).
+// tessellates geometry through geom/. Reports every mistake it finds, not only the first, and
+// warns about input that has no effect (an unused parameter, a key that changes nothing where
+// it stands). One builder file per block (src/scene/blocks.h), all reading their entries
+// through one reader (src/scene/entry_reader.h). Does not read scene files or parse scene text
+// (parse/ does), apart from lexing override values as values, parsing heightfield expressions
+// (scene/expression.h) and reading heightfield images (through io/image_reader.h).
 #pragma once
 
 #include <cstdint>
