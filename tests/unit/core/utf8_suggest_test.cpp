@@ -44,5 +44,16 @@ TEST(Suggest, IgnoresCaseAndFindsContainedWords) {
   EXPECT_EQ(suggest("on", {"none"}), "");  // too short to count as contained
 }
 
+// The names the colour pipeline suggests from (its own heuristic is to move here).
+TEST(Suggest, ColourNames) {
+  const std::vector<std::string> displays{"sRGB", "Display P3"};
+  const std::vector<std::string> views{"Standard", "ACES 1.0 - SDR Video", "Raw"};
+  const std::vector<std::string> spaces{"ACEScg", "sRGB - Texture", "Linear Rec.709 (sRGB)"};
+  EXPECT_EQ(suggest("sRBG", displays), "sRGB");
+  EXPECT_EQ(suggest("Standart", views), "Standard");
+  EXPECT_EQ(suggest("ACEScgg", spaces), "ACEScg");
+  EXPECT_EQ(suggest("zzzzzzzzzzzz", spaces), "");
+}
+
 }  // namespace
 }  // namespace glint
