@@ -83,6 +83,14 @@ TEST(Lexer, StringsWithEscapes) {
   EXPECT_EQ(l->tokens[1].text, "");
 }
 
+TEST(Lexer, StringsRecordWhereTheirEscapesWere) {
+  // Decoded: a " q " b \ c NL d TAB e; escapes at decoded offsets 2, 4, 7, 9, 11.
+  auto l = lex_text(R"("a \"q\" b\\c\nd\te" "plain")");
+  ASSERT_FALSE(l->diags.has_errors()) << l->errors();
+  EXPECT_EQ(l->tokens[0].escapes, (std::vector<uint32_t>{2, 4, 7, 9, 11}));
+  EXPECT_TRUE(l->tokens[1].escapes.empty());
+}
+
 TEST(Lexer, UnterminatedStringAndBadEscape) {
   auto l = lex_text("file \"abc\nfile \"a\\qb\"");
   ASSERT_EQ(l->diags.error_count(), 2u);
