@@ -5,9 +5,12 @@
 #include <OpenImageIO/imageio.h>
 #include <fmt/format.h>
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <cerrno>
-#include <cstdio>
 #include <filesystem>
 #include <memory>
 #include <system_error>
@@ -42,13 +45,19 @@ ImageFileInfo info_of(const OIIO::ImageSpec& spec) {
   return info;
 }
 
-// Why `path` cannot be opened, in the operating system's words; empty when it can.
+// Why `path` cannot be read as an image file, in the operating system's words; empty when it
+// can. Checked on the opened descriptor (non-blocking, so that a FIFO cannot hang the open):
+// a FIFO, a device or /dev/zero would block or never end in the image reader.
 std::string open_error(const std::string& path) {
-  std::error_code ec;
-  if (fs::is_directory(path, ec)) return "it is a directory";
-  std::FILE* f = std::fopen(path.c_str(), "rb");
-  if (!f) return std::error_code(errno, std::generic_category()).message();
-  std::fclose(f);
+  const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+  if (fd < 0) return std::error_code(errno, std::generic_category()).message();
+  struct stat st {};
+  const bool stat_ok = ::fstat(fd, &st) == 0;
+  const int stat_errno = errno;
+  ::close(fd);
+  if (!stat_ok) return std::error_code(stat_errno, std::generic_category()).message();
+  if (S_ISDIR(st.st_mode)) return "it is a directory";
+  if (!S_ISREG(st.st_mode)) return "it is not a regular file";
   return {};
 }
 

@@ -3,6 +3,7 @@
 #include "glint/io/image_reader.h"
 
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <filesystem>
@@ -77,6 +78,19 @@ TEST_F(ImageReader, FailuresAreLocatedErrors) {
   EXPECT_GT(diags.items()[1].message.size(), path("junk.png").size() + 35);  // OIIO says why
   EXPECT_EQ(diags.items()[2].message,
             "cannot read heightfield image \"" + m_dir.string() + "\": it is a directory");
+}
+
+TEST_F(ImageReader, OnlyRegularFiles) {
+  // /dev/null opens at once but is no image file; a FIFO would block a plain open.
+  ASSERT_EQ(::mkfifo(path("fifo.png").c_str(), 0600), 0);
+  Diagnostics diags;
+  EXPECT_FALSE(io::read_image_info(source(path("fifo.png")), diags));
+  EXPECT_FALSE(io::read_image(source("/dev/null"), 1, diags));
+  ASSERT_EQ(diags.items().size(), 2u);
+  EXPECT_EQ(diags.items()[0].message,
+            "cannot read heightfield image \"" + path("fifo.png") + "\": it is not a regular file");
+  EXPECT_EQ(diags.items()[1].message,
+            "cannot read heightfield image \"/dev/null\": it is not a regular file");
 }
 
 TEST_F(ImageReader, InfoWithoutPixels) {
