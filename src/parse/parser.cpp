@@ -26,7 +26,7 @@ std::string a_block(std::string_view name) {
 
 // Keeps hints short: the list of keys is shown only when no close match exists.
 std::string key_hint(const std::string& word, const BlockSchema& schema) {
-  std::string best = closest_match(word, schema.key_names());
+  std::string best = suggest(word, schema.key_names());
   if (!best.empty()) return fmt::format("did you mean \"{}\"?", best);
   std::string all;
   for (const std::string& k : schema.key_names()) {
@@ -301,6 +301,8 @@ class FileParser {
         return v;
       case TokenKind::string:
         v.kind = ast::ValueKind::string;
+        v.text_loc = FileLoc{t.loc.file, t.loc.line, t.loc.column + 1, uint32_t(t.text.size())};
+        v.escapes = t.escapes;
         break;
       case TokenKind::identifier:
         v.kind = ast::ValueKind::identifier;
@@ -489,7 +491,7 @@ class FileParser {
       if (t.kind == TokenKind::eof || t.kind == TokenKind::rbrace) return;
       if (t.kind == TokenKind::identifier &&
           (schema.find(t.text) || (m_pos > start && first_on_line(m_pos)) ||
-           !closest_match(t.text, schema.key_names()).empty())) {
+           !suggest(t.text, schema.key_names()).empty())) {
         return;
       }
       skip_one();
