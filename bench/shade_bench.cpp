@@ -90,7 +90,7 @@ mat4 bench_view() {
 struct Setup {
   std::vector<EyeLight> lights;
   LightingInputs in;
-  SurfaceMaterial m;
+  Material m;
   Setup(const mat4& view, bool local_viewer, vec3 shininess) {
     for (const Light& l : bench_lights()) lights.push_back(to_eye(l, view));
     in.scene_ambient = vec3(0.1f);
@@ -108,7 +108,7 @@ void run(benchmark::State& state, SpecularModel model, bool local_viewer, vec3 s
   const mat4 view = bench_view();
   const Setup setup(view, local_viewer, shininess);
   const LightingInputs& in = setup.in;
-  const SurfaceMaterial& m = setup.m;
+  const Material& m = setup.m;
   const auto& lights = setup.lights;
   const Points pts = sample_points(view, 4096, scattered);
   size_t i = 0;

@@ -85,6 +85,98 @@ void for_each_tile(int width, int height, F&& tile) {
                     });
 }
 
+// Runs `f` in the caller's arena, or in a fresh one of options.threads threads.
+template <class F>
+void in_arena(const RenderOptions& options, F&& f) {
+  if (options.arena) {
+    options.arena->execute(f);
+    return;
+  }
+  tbb::task_arena arena(resolve_threads(options.threads));
+  arena.execute(f);
+}
+
+// ---- The frame's passes, in order. render() runs all of them, reshade() lighting onwards.
+
+// vertex: object -> world -> eye -> clip, normals, face normals.
+void vertex_pass(const Scene& scene, VisibleFrame& frame) {
+  run_vertex_stage(scene, frame);
+}
+
+// setup: clipping, fixed-point triangle setup and binning; a visibility buffer of the size.
+void setup_pass(const Scene& scene, VisibleFrame& frame) {
+  std::vector<raster::DrawCall> draws;
+  for (size_t i = 0; i < scene.objects.size(); ++i)
+    draws.push_back({frame.ranges[i].first_triangle, frame.ranges[i].triangle_count,
+                     to_raster(scene.objects[i].cull)});
+  raster::RasterInput in;
+  in.width = scene.image.width;
+  in.height = scene.image.height;
+  in.samples = scene.image.samples;
+  in.clip = frame.clip;
+  in.indices = frame.indices;
+  in.draws = draws;
+  frame.setup = raster::setup(in, std::move(frame.setup));
+  if (frame.visibility.width != in.width || frame.visibility.height != in.height ||
+      frame.visibility.samples != in.samples)
+    frame.visibility = raster::make_visibility(in.width, in.height, in.samples);
+}
+
+// tiles: one task per tile; with `rasterize`, rasterize its bin into `target` (the frame's
+// own visibility buffer) first, then shade it while it is still in cache.
+RegionCounts tile_pass(const ShadingState& state, const VisibleFrame& frame,
+                       const raster::FrameSetup* rasterize, raster::VisibilityBuffer* target,
+                       FloatImage& image) {
+  const int ts = raster::kTileSize;
+  std::atomic<size_t> shaded{0}, covered{0};
+  tbb::enumerable_thread_specific<TileScratch> scratch;
+  for_each_tile(image.width, image.height, [&](int tx, int ty) {
+    if (rasterize) raster::rasterize_tile(*rasterize, tx, ty, *target);
+    const RegionCounts c =
+        shade_region(state, frame, tx * ts, ty * ts, std::min(image.width, (tx + 1) * ts),
+                     std::min(image.height, (ty + 1) * ts), image, scratch.local());
+    shaded += c.shaded;
+    covered += c.covered;
+  });
+  return {shaded, covered};
+}
+
+VisibleView visible_view(const VisibleFrame& f, std::vector<uint32_t>& ranges) {
+  VisibleView v;
+  v.width = f.visibility.width;
+  v.height = f.visibility.height;
+  v.samples = f.visibility.samples;
+  v.ids = {f.visibility.ids.data(), f.visibility.ids.size()};
+  v.depth = {f.visibility.depth.data(), f.visibility.depth.size()};
+  v.face_normals = {f.face_normal.data(), f.face_normal.size()};
+  v.triangle_object = {f.triangle_object.data(), f.triangle_object.size()};
+  v.indices = {f.indices.data(), f.indices.size()};
+  v.clip = {f.clip.data(), f.clip.size()};
+  v.eye_position = {f.eye_position.data(), f.eye_position.size()};
+  v.view = f.view;
+  v.projection = f.projection;
+  const size_t n = f.ranges.size();
+  ranges.resize(3 * n);
+  for (size_t i = 0; i < n; ++i) {
+    ranges[i] = f.ranges[i].first_triangle;
+    ranges[n + i] = f.ranges[i].triangle_count;
+    ranges[2 * n + i] = f.ranges[i].first_vertex;
+  }
+  v.first_triangle = {ranges.data(), n};
+  v.triangle_count = {ranges.data() + n, n};
+  v.first_vertex = {ranges.data() + 2 * n, n};
+  return v;
+}
+
+// post: after the tile pass's barrier (tile_pass returns when every tile is done).
+void post_passes(const Scene& scene, const RenderOptions& options, const VisibleFrame& frame,
+                 FloatImage& image) {
+  if (options.post_passes.empty()) return;
+  std::vector<uint32_t> ranges;
+  const VisibleView view = visible_view(frame, ranges);
+  for (const auto& pass : options.post_passes) pass->run(scene, view, image);
+}
+
 }  // namespace
 
 RenderResult render(const Scene& scene, const RenderOptions& options) {
@@ -104,56 +196,33 @@ void render(const Scene& scene, const RenderOptions& options, RenderResult& resu
   frame->key = geometry_key(scene);
   resize_image(result.image, scene, options);
   result.stats = {};
-  tbb::task_arena arena(resolve_threads(options.threads));
   using clock = std::chrono::steady_clock;
   auto ms = [](clock::time_point a, clock::time_point b) {
     return std::chrono::duration<double, std::milli>(b - a).count();
   };
-  arena.execute([&] {
+  in_arena(options, [&] {
     const auto t0 = clock::now();
-    run_vertex_stage(scene, *frame);
+    vertex_pass(scene, *frame);
     const auto t1 = clock::now();
-
-    std::vector<raster::DrawCall> draws;
-    for (size_t i = 0; i < scene.objects.size(); ++i)
-      draws.push_back({frame->ranges[i].first_triangle, frame->ranges[i].triangle_count,
-                       to_raster(scene.objects[i].cull)});
-    raster::RasterInput in;
-    in.width = scene.image.width;
-    in.height = scene.image.height;
-    in.samples = scene.image.samples;
-    in.clip = frame->clip;
-    in.indices = frame->indices;
-    in.draws = draws;
-    frame->setup = raster::setup(in, std::move(frame->setup));
-    const raster::FrameSetup& setup = *frame->setup;
-    if (frame->visibility.width != in.width || frame->visibility.height != in.height ||
-        frame->visibility.samples != in.samples)
-      frame->visibility = raster::make_visibility(in.width, in.height, in.samples);
+    setup_pass(scene, *frame);
     const auto t2 = clock::now();
-
     ShadingState state;
     prepare_shading(scene, options, *frame, state);
     const auto t3 = clock::now();
+    const RegionCounts counts =
+        tile_pass(state, *frame, frame->setup.get(), &frame->visibility, result.image);
+    const auto t4 = clock::now();
+    post_passes(scene, options, *frame, result.image);
+    const auto t5 = clock::now();
 
-    // One task per tile: rasterize its bin, then shade it while it is still in cache.
-    const int ts = raster::kTileSize;
-    std::atomic<size_t> shaded{0}, covered{0};
-    tbb::enumerable_thread_specific<TileScratch> scratch;
-    for_each_tile(in.width, in.height, [&](int tx, int ty) {
-      raster::rasterize_tile(setup, tx, ty, frame->visibility);
-      const RegionCounts c =
-          shade_region(state, *frame, tx * ts, ty * ts, std::min(in.width, (tx + 1) * ts),
-                       std::min(in.height, (ty + 1) * ts), result.image, scratch.local());
-      shaded += c.shaded;
-      covered += c.covered;
-    });
-    result.stats.triangles = frame->triangle_object.size();
-    result.stats.triangles_rasterized = raster::setup_triangle_count(setup);
     const VisibleFrame& f = *frame;
-    result.stats.geometry_bytes = f.clip.size() * sizeof(vec4) +
-                                  (f.eye_position.size() + f.eye_normal.size()) * sizeof(vec3) +
-                                  (f.indices.size() + f.triangle_object.size()) * sizeof(uint32_t);
+    const raster::FrameSetup& setup = *f.setup;
+    result.stats.triangles = f.triangle_object.size();
+    result.stats.triangles_rasterized = raster::setup_triangle_count(setup);
+    result.stats.geometry_bytes =
+        f.clip.size() * sizeof(vec4) +
+        (f.eye_position.size() + f.eye_normal.size() + f.face_normal.size()) * sizeof(vec3) +
+        (f.indices.size() + f.triangle_object.size()) * sizeof(uint32_t);
     result.stats.setup_bytes = raster::setup_memory_bytes(setup);
     result.stats.visibility_bytes =
         f.visibility.ids.size() * sizeof(uint32_t) + f.visibility.depth.size() * sizeof(float);
@@ -161,13 +230,13 @@ void render(const Scene& scene, const RenderOptions& options, RenderResult& resu
                                   state.face_front.size() + state.face_back.size()) *
                                  sizeof(vec3);
     result.stats.image_bytes = result.image.pixels.size() * sizeof(float);
-    result.stats.shaded = shaded;
-    result.stats.covered_samples = covered;
-    const auto t4 = clock::now();
+    result.stats.shaded = counts.shaded;
+    result.stats.covered_samples = counts.covered;
     result.stats.vertex_ms = ms(t0, t1);
     result.stats.setup_ms = ms(t1, t2);
     result.stats.lighting_ms = ms(t2, t3);
     result.stats.tiles_ms = ms(t3, t4);
+    result.stats.post_ms = ms(t4, t5);
   });
   result.visible = std::move(frame);
 }
@@ -197,16 +266,11 @@ FloatImage reshade(const VisibleFrame& visible, const Scene& scene, const Render
   if (!can_reshade(visible, scene, &why))
     throw Error("cannot re-shade from stored visibility: " + why);
   FloatImage image = make_image(scene, options);
-  tbb::task_arena arena(resolve_threads(options.threads));
-  arena.execute([&] {
+  in_arena(options, [&] {
     ShadingState state;
     prepare_shading(scene, options, visible, state);
-    const int ts = raster::kTileSize;
-    tbb::enumerable_thread_specific<TileScratch> scratch;
-    for_each_tile(image.width, image.height, [&](int tx, int ty) {
-      shade_region(state, visible, tx * ts, ty * ts, std::min(image.width, (tx + 1) * ts),
-                   std::min(image.height, (ty + 1) * ts), image, scratch.local());
-    });
+    tile_pass(state, visible, nullptr, nullptr, image);
+    post_passes(scene, options, visible, image);
   });
   return image;
 }

@@ -5,43 +5,65 @@
 
 #include <array>
 
+#include "glint/core/error.h"
 #include "glint/raster/sample_pattern.h"
 #include "glint/raster/visibility.h"
-#include "render/shading_models.h"
-#include "render/vertex_stage.h"
+#include "render/interpolation.h"
 
 namespace glint::render {
 namespace {
 
 constexpr size_t kLightingGrain = 2048;
 
-bool uses_vertex_colours(ShadingModel m) {
-  return m == ShadingModel::gouraud || m == ShadingModel::flat_provoking;
-}
-
-bool is_per_pixel(ShadingModel m) {
-  return m == ShadingModel::phong || m == ShadingModel::blinn_phong;
-}
-
-// Lights `count` points given by `point(i)` -> (p, n) with one material, writing clamp_colour'd
-// colours through `store(i, colour)`, in blocks laid out for the batched kernel.
+// Runs `model` over `count` points given by `point(i)` -> (p, n) with one material, in
+// batches, handing each colour to `store(i, colour)`.
 template <class Point, class Store>
-void light_points(const ShadingState& s, const shade::SurfaceMaterial& m,
-                  shade::SpecularModel model, size_t count, Point&& point, Store&& store) {
-  constexpr size_t kBlock = 256;
-  std::array<float, kBlock> px, py, pz, nx, ny, nz, r, g, b;
-  for (size_t base = 0; base < count; base += kBlock) {
-    const size_t n = std::min(kBlock, count - base);
+void shade_points(const ShadingState& s, const shade::ModelTraits& model, const Material& m,
+                  size_t count, PointScratch& sc, Point&& point, Store&& store) {
+  for (size_t base = 0; base < count; base += kShadeBatch) {
+    const size_t n = std::min(kShadeBatch, count - base);
     for (size_t i = 0; i < n; ++i) {
       const auto [p, nn] = point(base + i);
-      px[i] = p.x, py[i] = p.y, pz[i] = p.z;
-      nx[i] = nn.x, ny[i] = nn.y, nz[i] = nn.z;
+      sc.px[i] = p.x, sc.py[i] = p.y, sc.pz[i] = p.z;
+      sc.nx[i] = nn.x, sc.ny[i] = nn.y, sc.nz[i] = nn.z;
     }
-    const shade::PointBatch batch{px.data(), py.data(), pz.data(), nx.data(),
-                                  ny.data(), nz.data(), n};
-    shade::light_batch(s.inputs, m, batch, model, r.data(), g.data(), b.data());
-    for (size_t i = 0; i < n; ++i) store(base + i, clamp_colour(vec3(r[i], g[i], b[i]), s.clamp));
+    const shade::SurfaceBatch batch{
+        {sc.px.data(), sc.py.data(), sc.pz.data(), sc.nx.data(), sc.ny.data(), sc.nz.data(), n},
+        &m};
+    model.shade(s.context, batch, {sc.r.data(), sc.g.data(), sc.b.data()});
+    for (size_t i = 0; i < n; ++i) store(base + i, vec3(sc.r[i], sc.g[i], sc.b[i]));
   }
+}
+
+// The surface point a model sees for request `r` of triangle `tri`: interpolated for smooth
+// fetches, the provoking vertex otherwise (with the face normal for face-lit models).
+struct SurfacePoint {
+  vec3 p, n;
+};
+inline SurfacePoint surface_point(const VisibleFrame& f, shade::Fetch fetch, uint32_t tri,
+                                  const uint32_t* idx, const glm::dvec3& b, bool back) {
+  SurfacePoint s;
+  switch (fetch) {
+    case shade::Fetch::computed:
+    case shade::Fetch::interpolated:
+      s.p = interpolate(f.eye_position, idx, b);
+      s.n = glm::normalize(interpolate(f.eye_normal, idx, b));
+      break;
+    case shade::Fetch::provoking:
+      s.p = f.eye_position[idx[2]];
+      s.n = f.eye_normal[idx[2]];
+      break;
+    case shade::Fetch::face:
+      s.p = f.eye_position[idx[2]];
+      s.n = f.face_normal[tri];
+      break;
+  }
+  if (back) s.n = -s.n;
+  return s;
+}
+
+inline bool needs_barycentrics(shade::Fetch fetch) {
+  return fetch == shade::Fetch::computed || fetch == shade::Fetch::interpolated;
 }
 
 }  // namespace
@@ -62,14 +84,14 @@ std::vector<std::string> output_channels(const RenderOptions& options) {
 
 void prepare_shading(const Scene& scene, const RenderOptions& options, const VisibleFrame& frame,
                      ShadingState& state) {
-  state.scene = &scene;
   state.lights.clear();
   for (const Light& l : scene.lights) state.lights.push_back(shade::to_eye(l, frame.view));
   state.inputs.scene_ambient = scene.light_model.ambient;
   state.inputs.local_viewer = scene.light_model.local_viewer;
   state.inputs.lights = state.lights;
+  state.context.lighting = &state.inputs;
+  state.context.clamp = scene.light_model.clamp;
   state.two_sided = scene.light_model.two_sided;
-  state.clamp = scene.light_model.clamp;
   state.background = scene.image.background;
   state.debug = options.debug_layers;
   state.debug_light = options.debug_layers ? options.debug_light : -1;
@@ -79,11 +101,14 @@ void prepare_shading(const Scene& scene, const RenderOptions& options, const Vis
   for (size_t i = 0; i < scene.objects.size(); ++i) {
     const Object& o = scene.objects[i];
     auto& s = state.objects[i];
-    s.model = o.shading;
-    s.front = shade::surface_material(o.front);
-    s.back = o.back ? shade::surface_material(*o.back) : s.front;
-    any_vertex |= uses_vertex_colours(o.shading);
-    any_face |= o.shading == ShadingModel::flat;
+    if (size_t(o.shading) >= options.models.size() ||
+        options.models[size_t(o.shading)].model != o.shading)
+      throw Error("the shading model table has no row for the model of object \"" + o.name + "\"");
+    s.model = &options.models[size_t(o.shading)];
+    s.front = o.front;
+    s.back = o.back ? *o.back : o.front;
+    any_vertex |= s.model->lit_at == shade::LitAt::vertex;
+    any_face |= s.model->lit_at == shade::LitAt::face;
   }
   const size_t nv = frame.clip.size(), nt = frame.triangle_object.size();
   state.vertex_front.resize(any_vertex ? nv : 0);
@@ -91,14 +116,13 @@ void prepare_shading(const Scene& scene, const RenderOptions& options, const Vis
   state.face_front.resize(any_face ? nt : 0);
   state.face_back.resize(any_face && state.two_sided ? nt : 0);
 
-  // GL lights these models per vertex (per face for flat, at the provoking vertex) and clamps
-  // before interpolation; that happens here, once per vertex, in parallel over ranges.
-  const auto blinn = shade::SpecularModel::blinn;
+  // Face- and vertex-lit models (GL's flat and Gouraud) light once per face or vertex, and
+  // GL clamps before interpolation; that happens here, in parallel over ranges.
   tbb::parallel_for(size_t(0), scene.objects.size(), [&](size_t oi) {
     const auto& s = state.objects[oi];
     const ObjectRange& r = frame.ranges[oi];
-    const bool vertex = uses_vertex_colours(s.model), face = s.model == ShadingModel::flat;
-    if (!vertex && !face) return;
+    if (s.model->lit_at == shade::LitAt::sample) return;
+    const bool vertex = s.model->lit_at == shade::LitAt::vertex;
     const size_t first = vertex ? r.first_vertex : r.first_triangle;
     const size_t count = vertex ? r.vertex_count : r.triangle_count;
     tbb::parallel_for(tbb::blocked_range<size_t>(first, first + count, kLightingGrain),
@@ -107,21 +131,21 @@ void prepare_shading(const Scene& scene, const RenderOptions& options, const Vis
                         auto point = [&](bool back) {
                           return [&, back](size_t i) {
                             const size_t k = b0 + i;
-                            // flat: lit once at the provoking (last) vertex, with the face normal.
+                            // face-lit: at the provoking (last) vertex, with the face normal.
                             const vec3 p = vertex ? frame.eye_position[k]
                                                   : frame.eye_position[frame.indices[3 * k + 2]];
-                            const vec3 nn = vertex ? frame.eye_normal[k]
-                                                   : eye_face_normal(frame, scene, uint32_t(k));
+                            const vec3 nn = vertex ? frame.eye_normal[k] : frame.face_normal[k];
                             return std::pair<vec3, vec3>(p, back ? -nn : nn);
                           };
                         };
                         FrameVector<vec3>& front_out =
                             vertex ? state.vertex_front : state.face_front;
                         FrameVector<vec3>& back_out = vertex ? state.vertex_back : state.face_back;
-                        light_points(state, s.front, blinn, n, point(false),
+                        PointScratch sc;
+                        shade_points(state, *s.model, s.front, n, sc, point(false),
                                      [&](size_t i, vec3 c) { front_out[b0 + i] = c; });
                         if (state.two_sided)
-                          light_points(state, s.back, blinn, n, point(true),
+                          shade_points(state, *s.model, s.back, n, sc, point(true),
                                        [&](size_t i, vec3 c) { back_out[b0 + i] = c; });
                       });
   });
@@ -136,7 +160,7 @@ RegionCounts shade_region(const ShadingState& state, const VisibleFrame& frame, 
   const int channels = image.channels();
   const int extra = channels - 4;
   const float inv_spp = 1.0f / float(spp);  // exact: spp is a power of two
-  const SampleContext ctx{state, frame, float(vis.width), float(vis.height)};
+  const float width = float(vis.width), height = float(vis.height);
 
   // 1. Requests: each pixel's distinct triangles in order of first appearance (deterministic),
   //    each to be shaded once at the centroid of the samples it covers (MSAA-style).
@@ -180,45 +204,81 @@ RegionCounts shade_region(const ShadingState& state, const VisibleFrame& frame, 
   }
   counts.shaded = req.size();
 
-  // 2. Colours: per-pixel models in batches (runs of one object and facing), the others
-  //    straight from their prepared vertex or face colours.
+  // 2. Colours, in batches of one object and facing (one path for beauty and debug layers):
+  //    decode each request into a surface point where the model or the debug layers need
+  //    one, fetch face- or vertex-lit colours, run per-sample models over the batch, then
+  //    the debug terms over the same points.
   const size_t stride = size_t(channels - 1);  // RGB + debug channels (no alpha) per request
   auto& colour = scratch.colour;
   colour.resize(req.size() * stride);
+  PointScratch& pts = scratch.points;
   for (size_t i = 0; i < req.size();) {
     const uint32_t tri = req[i].id & raster::kTriangleIdMask;
-    const auto& o = state.objects[frame.triangle_object[tri]];
-    if (!is_per_pixel(o.model) || extra > 0) {
-      shade_sample(ctx, req[i].id, req[i].pos, &colour[i * stride], extra);
-      ++i;
-      continue;
-    }
+    const uint32_t object = frame.triangle_object[tri];
+    // Back faces use the back material and the negated normal only in a two-sided model.
     const bool back = state.two_sided && (req[i].id & raster::kBackFacingBit) != 0;
     size_t end = i + 1;
-    while (end < req.size()) {
+    while (end < req.size() && end - i < kShadeBatch) {
       const uint32_t id = req[end].id;
-      const uint32_t t = id & raster::kTriangleIdMask;
-      if (frame.triangle_object[t] != frame.triangle_object[tri] ||
+      if (frame.triangle_object[id & raster::kTriangleIdMask] != object ||
           (state.two_sided && ((id & raster::kBackFacingBit) != 0) != back))
         break;
       ++end;
     }
-    const size_t base = i;
-    light_points(
-        state, back ? o.back : o.front, specular_model(o.model), end - i,
-        [&](size_t k) {
-          const Request& r = req[base + k];
-          const uint32_t t = r.id & raster::kTriangleIdMask;
-          const uint32_t* idx = &frame.indices[3 * size_t(t)];
-          const glm::dvec3 b = barycentrics(frame, t, r.pos, ctx.width, ctx.height);
-          const vec3 p = interpolate(frame.eye_position, idx, b);
-          const vec3 n = glm::normalize(interpolate(frame.eye_normal, idx, b));
-          return std::pair<vec3, vec3>(p, back ? -n : n);
-        },
-        [&](size_t k, vec3 c) {
-          float* out = &colour[(base + k) * stride];
-          out[0] = c.r, out[1] = c.g, out[2] = c.b;
-        });
+    const size_t n = end - i;
+    const auto& o = state.objects[object];
+    const shade::ModelTraits& model = *o.model;
+    const Material& material = back ? o.back : o.front;
+    const shade::Fetch fetch = model.fetch;
+    const bool points = fetch == shade::Fetch::computed || extra > 0;
+    const FrameVector<vec3>& vertex_colours = back ? state.vertex_back : state.vertex_front;
+    const FrameVector<vec3>& face_colours = back ? state.face_back : state.face_front;
+    for (size_t k = 0; k < n; ++k) {
+      const Request& r = req[i + k];
+      const uint32_t t = r.id & raster::kTriangleIdMask;
+      const uint32_t* idx = &frame.indices[3 * size_t(t)];
+      glm::dvec3 b(1.0 / 3.0);
+      if (needs_barycentrics(fetch)) b = barycentrics(frame, t, r.pos, width, height);
+      if (points) {
+        const SurfacePoint s = surface_point(frame, fetch, t, idx, b, back);
+        pts.px[k] = s.p.x, pts.py[k] = s.p.y, pts.pz[k] = s.p.z;
+        pts.nx[k] = s.n.x, pts.ny[k] = s.n.y, pts.nz[k] = s.n.z;
+      }
+      if (fetch == shade::Fetch::computed) continue;  // the model runs over the batch below
+      const vec3 c = fetch == shade::Fetch::face        ? face_colours[t]
+                     : fetch == shade::Fetch::provoking ? vertex_colours[idx[2]]
+                                                        : interpolate(vertex_colours, idx, b);
+      float* out = &colour[(i + k) * stride];
+      out[0] = c.r, out[1] = c.g, out[2] = c.b;
+    }
+    if (fetch == shade::Fetch::computed) {
+      const shade::SurfaceBatch batch{{pts.px.data(), pts.py.data(), pts.pz.data(), pts.nx.data(),
+                                       pts.ny.data(), pts.nz.data(), n},
+                                      &material};
+      model.shade(state.context, batch, {pts.r.data(), pts.g.data(), pts.b.data()});
+      for (size_t k = 0; k < n; ++k) {
+        float* out = &colour[(i + k) * stride];
+        out[0] = pts.r[k], out[1] = pts.g[k], out[2] = pts.b[k];
+      }
+    }
+    // Debug layers: the unclamped terms at each point, with the normal the model lights with.
+    for (size_t k = 0; extra > 0 && k < n; ++k) {
+      const vec3 p(pts.px[k], pts.py[k], pts.pz[k]), nn(pts.nx[k], pts.ny[k], pts.nz[k]);
+      const shade::LightTerms t =
+          shade::light_terms(state.inputs, material, p, nn, model.specular, state.debug_light);
+      const vec3 terms[4] = {t.ambient, t.diffuse, t.specular, t.emission};
+      float* d = &colour[(i + k) * stride] + 3;
+      for (const vec3& v : terms) {
+        *d++ = v.r;
+        *d++ = v.g;
+        *d++ = v.b;
+      }
+      if (extra > 12) {
+        d[0] = t.focus_n_dot_l;
+        d[1] = t.focus_spot;
+        d[2] = t.focus_attenuation;
+      }
+    }
     i = end;
   }
 

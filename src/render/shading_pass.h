@@ -1,12 +1,15 @@
-// The shading pass: per-frame lighting state (eye-space lights, per-vertex and per-face
-// colours for the GL-style models), then per tile the shading and box resolve of every
-// pixel from the visibility buffer. Internal to render/.
+// The shading pass: per-frame lighting state (eye-space lights, the face- and vertex-lit
+// colours of models the traits table says are lit there), then per tile the shading and box
+// resolve of every pixel from the visibility buffer. Decodes visibility into batches of
+// surface points for shade/'s models; never reads the Scene. Internal to render/.
 #pragma once
 
+#include <array>
 #include <vector>
 
 #include "glint/core/image.h"
 #include "glint/shade/lighting.h"
+#include "glint/shade/model.h"
 #include "render/visible_frame.h"
 
 namespace glint::render {
@@ -14,26 +17,29 @@ namespace glint::render {
 // Everything shading needs that depends on shading parameters only.
 struct ShadingState {
   struct ObjectShading {
-    ShadingModel model = ShadingModel::gouraud;
-    shade::SurfaceMaterial front, back;  // back = front unless the object has a back material
+    const shade::ModelTraits* model = nullptr;  // a row of the render's model table
+    Material front, back;  // back = front unless the object has a back material
   };
-  const Scene* scene = nullptr;  // meshes for face normals; outlives the state
   std::vector<shade::EyeLight> lights;
   shade::LightingInputs inputs;  // points into `lights`
+  shade::ShadeContext context;   // points into `inputs`
   bool two_sided = false;
-  bool clamp = true;
   vec3 background{0.0f};
   std::vector<ObjectShading> objects;
-  // Lit colours of the GL per-vertex models (front, and back when two-sided); empty slots for
-  // objects that do not need them.
-  FrameVector<vec3> vertex_front, vertex_back;  // per frame vertex (gouraud, flat_provoking)
-  FrameVector<vec3> face_front, face_back;      // per frame triangle (flat)
+  // Lit colours of the face- and vertex-lit models (front, and back when two-sided); empty
+  // when no object needs them.
+  FrameVector<vec3> vertex_front, vertex_back;  // per frame vertex
+  FrameVector<vec3> face_front, face_back;      // per frame triangle
   // Debug layers
   bool debug = false;
   int debug_light = -1;
+
+  ShadingState() = default;
+  ShadingState(const ShadingState&) = delete;  // `inputs` and `context` point into it
+  ShadingState& operator=(const ShadingState&) = delete;
 };
 
-// Builds the state, running per-vertex and per-face lighting in parallel.
+// Builds the state, running per-vertex and per-face lighting in parallel in the current arena.
 void prepare_shading(const Scene& scene, const RenderOptions& options, const VisibleFrame& frame,
                      ShadingState& state);
 
@@ -52,11 +58,21 @@ struct Request {
   vec2 pos;
 };
 
+// Surface points handed to a model at once: a run of requests of one object and facing, cut
+// into batches of this many (the batch's arrays stay in L1 and light_batch's blocks fill).
+inline constexpr size_t kShadeBatch = 256;
+
+// One batch of surface points as structure of arrays (eye space) and the model's colours.
+struct PointScratch {
+  std::array<float, kShadeBatch> px, py, pz, nx, ny, nz, r, g, b;
+};
+
 // Per-thread buffers reused from tile to tile, so the shading pass does not allocate.
 struct TileScratch {
   std::vector<Request> requests;
   std::vector<uint8_t> empty;  // per tile pixel: samples that see the background
   std::vector<float> colour;   // per request: RGB (+ debug channels)
+  PointScratch points;
 };
 
 struct RegionCounts {

@@ -6,12 +6,10 @@
 
 namespace glint::render {
 
-// Fills frame.view/projection/ranges/clip/eye_*/indices/triangle_object. Parallel over
-// objects and vertex ranges in the current arena; the result does not depend on threads.
+// Fills frame.view/projection/ranges/clip/eye_*/indices/triangle_object/face_normal.
+// Parallel over objects and vertex ranges in the current arena; the result does not depend
+// on threads.
 void run_vertex_stage(const Scene& scene, VisibleFrame& frame);
-
-// The eye-space face normal of frame triangle `tri`, after its object's normals policy.
-vec3 eye_face_normal(const VisibleFrame& frame, const Scene& scene, uint32_t tri);
 
 // The GL_RESCALE_NORMAL factor of a model-view matrix (Mesa's update_modelview_scale).
 float rescale_normal_factor(const mat4& model_view);

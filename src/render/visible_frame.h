@@ -19,8 +19,7 @@ struct ObjectRange {
   uint32_t vertex_count = 0;
   uint32_t first_triangle = 0;
   uint32_t triangle_count = 0;
-  // How the object's normals reach eye space (for face normals, made only where flat
-  // shading asks for them).
+  // How the object's normals reach eye space.
   mat3 normal_matrix{1.0f};  // inverse transpose of the model-view
   float rescale = 1.0f;      // GL_RESCALE_NORMAL factor
   NormalsPolicy normals = NormalsPolicy::normalize;
@@ -51,6 +50,8 @@ class VisibleFrame {
   FrameVector<vec3> eye_normal;           // per vertex, after the normals policy
   FrameVector<uint32_t> indices;          // frame-wide vertex indices, 3 per triangle
   FrameVector<uint32_t> triangle_object;  // per triangle: index into ranges / scene objects
+  FrameVector<vec3> face_normal;          // per triangle, eye space, after the normals policy (flat
+                                          // shading and post passes read it; never the Scene)
   raster::VisibilityBuffer visibility;
   raster::FrameSetupPtr setup;  // kept only to lend its buffers to the next frame's setup
 };

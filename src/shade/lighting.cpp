@@ -37,16 +37,6 @@ EyeLight to_eye(const Light& light, const mat4& view) {
   return e;
 }
 
-SurfaceMaterial surface_material(const Material& m) {
-  SurfaceMaterial s;
-  s.ambient = m.ambient;
-  s.diffuse = m.diffuse;
-  s.specular = m.specular;
-  s.emission = m.emission;
-  s.shininess = m.shininess;
-  return s;
-}
-
 namespace {
 
 // Per-call constants of the material.
@@ -91,8 +81,8 @@ inline LightSample sample_light(const EyeLight& l, vec3 p) {
 }
 
 // The specular factor per channel, for n.L > 0.
-inline vec3 specular_factor(const EyeLight& l, const SurfaceMaterial& m, const MaterialFlags& f,
-                            vec3 n, vec3 to_light, float n_dot_l, vec3 v, bool infinite_viewer,
+inline vec3 specular_factor(const EyeLight& l, const Material& m, const MaterialFlags& f, vec3 n,
+                            vec3 to_light, float n_dot_l, vec3 v, bool infinite_viewer,
                             SpecularModel model) {
   if (f.shininess_zero) return vec3(1.0f);
   float x;
@@ -114,7 +104,7 @@ inline vec3 specular_factor(const EyeLight& l, const SurfaceMaterial& m, const M
   return vec3(std::pow(x, m.shininess.x), std::pow(x, m.shininess.y), std::pow(x, m.shininess.z));
 }
 
-inline MaterialFlags material_flags(const SurfaceMaterial& m) {
+inline MaterialFlags material_flags(const Material& m) {
   MaterialFlags f;
   f.specular = m.specular != vec3(0.0f);
   f.shininess_equal = m.shininess.x == m.shininess.y && m.shininess.y == m.shininess.z;
@@ -130,8 +120,7 @@ inline vec3 view_vector(const LightingInputs& in, vec3 p) {
 
 }  // namespace
 
-vec3 light_point(const LightingInputs& in, const SurfaceMaterial& m, vec3 p, vec3 n,
-                 SpecularModel model) {
+vec3 light_point(const LightingInputs& in, const Material& m, vec3 p, vec3 n, SpecularModel model) {
   const MaterialFlags f = material_flags(m);
   const vec3 v = view_vector(in, p);
   const bool infinite_viewer = !in.local_viewer;
@@ -153,7 +142,7 @@ vec3 light_point(const LightingInputs& in, const SurfaceMaterial& m, vec3 p, vec
   return c;
 }
 
-LightTerms light_terms(const LightingInputs& in, const SurfaceMaterial& m, vec3 p, vec3 n,
+LightTerms light_terms(const LightingInputs& in, const Material& m, vec3 p, vec3 n,
                        SpecularModel model, int focus) {
   const MaterialFlags f = material_flags(m);
   const vec3 v = view_vector(in, p);

@@ -367,7 +367,7 @@ struct MaterialInfo {
   PowKind kind[3];
 };
 
-MaterialInfo material_info(const SurfaceMaterial& m) {
+MaterialInfo material_info(const Material& m) {
   MaterialInfo mi;
   mi.specular = m.specular != vec3(0.0f);
   mi.shininess_equal = m.shininess.x == m.shininess.y && m.shininess.y == m.shininess.z;
@@ -408,7 +408,7 @@ GLINT_BATCH_INLINE void accumulate(Block& b, vec3 a, vec3 d, vec3 s) {
 }
 
 // Adds one light to the block's colour.
-GLINT_BATCH_INLINE void add_light(Block& b, const EyeLight& l, const SurfaceMaterial& m,
+GLINT_BATCH_INLINE void add_light(Block& b, const EyeLight& l, const Material& m,
                                   const MaterialInfo& mi, bool local, SpecularModel model) {
   sample_light(b, l);
   if (l.spot) apply_spot(b, l);
@@ -451,7 +451,7 @@ GLINT_BATCH_INLINE void load_block(Block& b, const PointBatch& pts, size_t start
   for (size_t i = n; i < kBlock; ++i) b.px[i] = b.py[i] = b.pz[i] = b.nx[i] = b.ny[i] = b.nz[i] = 0;
 }
 
-GLINT_BATCH_INLINE void light_batch_impl(const LightingInputs& in, const SurfaceMaterial& m,
+GLINT_BATCH_INLINE void light_batch_impl(const LightingInputs& in, const Material& m,
                                          const PointBatch& pts, SpecularModel model, float* out_r,
                                          float* out_g, float* out_b) {
   const MaterialInfo mi = material_info(m);
@@ -475,12 +475,71 @@ GLINT_BATCH_INLINE void light_batch_impl(const LightingInputs& in, const Surface
   }
 }
 
-void light_batch_baseline(const LightingInputs& in, const SurfaceMaterial& m, const PointBatch& pts,
+// light_batch_impl's block loop with add_light's factor steps, but handing each light's
+// factors to the hook instead of accumulating (add_light's order of operations, so the
+// factors are the ones light_batch sums).
+GLINT_BATCH_INLINE void light_factors_impl(const LightingInputs& in, const Material& m,
+                                           const PointBatch& pts, SpecularModel model,
+                                           LightHook& hook) {
+  const MaterialInfo mi = material_info(m);
+  const bool local = in.local_viewer;
+  Block b;
+  for (size_t start = 0; start < pts.count; start += kBlock) {
+    const size_t n = std::min(kBlock, pts.count - start);
+    load_block(b, pts, start, n);
+    if (local) view_vectors(b);
+    for (size_t li = 0; li < in.lights.size(); ++li) {
+      const EyeLight& l = in.lights[li];
+      sample_light(b, l);
+      if (l.spot) apply_spot(b, l);
+      LightFactors f;
+      f.first = start;
+      f.count = n;
+      f.n_dot_l = b.ndl;
+      f.k = b.k;
+      if (mi.specular && l.has_specular) {
+        const bool all_one =
+            mi.kind[0] == PowKind::one && mi.kind[1] == PowKind::one && mi.kind[2] == PowKind::one;
+        if (!all_one) {
+          if (model == SpecularModel::reflection)
+            specular_base<HalfVector::reflection>(b, vec3(0.0f), local);
+          else if (!l.positional && !local)
+            specular_base<HalfVector::constant>(b, l.half_vector, local);
+          else
+            specular_base<HalfVector::computed>(b, vec3(0.0f), local);
+        }
+        if (mi.shininess_equal) {
+          pow_block(b, m.shininess.x, mi.kind[0], b.sf[0]);
+          f.specular[0] = f.specular[1] = f.specular[2] = b.sf[0];
+        } else {
+          for (int c = 0; c < 3; ++c) pow_block(b, m.shininess[c], mi.kind[c], b.sf[c]);
+          f.specular[0] = b.sf[0];
+          f.specular[1] = b.sf[1];
+          f.specular[2] = b.sf[2];
+        }
+      }
+      hook.add_light(li, l, f);
+    }
+  }
+}
+
+void light_factors_baseline(const LightingInputs& in, const Material& m, const PointBatch& pts,
+                            SpecularModel model, LightHook& hook) {
+  light_factors_impl(in, m, pts, model, hook);
+}
+
+[[gnu::target("avx2")]] void light_factors_avx2(const LightingInputs& in, const Material& m,
+                                                const PointBatch& pts, SpecularModel model,
+                                                LightHook& hook) {
+  light_factors_impl(in, m, pts, model, hook);
+}
+
+void light_batch_baseline(const LightingInputs& in, const Material& m, const PointBatch& pts,
                           SpecularModel model, float* out_r, float* out_g, float* out_b) {
   light_batch_impl(in, m, pts, model, out_r, out_g, out_b);
 }
 
-[[gnu::target("avx2")]] void light_batch_avx2(const LightingInputs& in, const SurfaceMaterial& m,
+[[gnu::target("avx2")]] void light_batch_avx2(const LightingInputs& in, const Material& m,
                                               const PointBatch& pts, SpecularModel model,
                                               float* out_r, float* out_g, float* out_b) {
   light_batch_impl(in, m, pts, model, out_r, out_g, out_b);
@@ -506,13 +565,21 @@ void pow_span(const float* x, float e, float* out, size_t count) {
 
 }  // namespace
 
-void light_batch(const LightingInputs& in, const SurfaceMaterial& m, const PointBatch& pts,
+void light_batch(const LightingInputs& in, const Material& m, const PointBatch& pts,
                  SpecularModel model, float* out_r, float* out_g, float* out_b) {
   static const bool avx2 = detect_avx2();
   if (avx2)
     light_batch_avx2(in, m, pts, model, out_r, out_g, out_b);
   else
     light_batch_baseline(in, m, pts, model, out_r, out_g, out_b);
+}
+
+void light_batch_factors(const LightingInputs& in, const Material& m, const PointBatch& pts,
+                         SpecularModel model, LightHook& hook) {
+  if (batch_detail::cpu_has_avx2())
+    light_factors_avx2(in, m, pts, model, hook);
+  else
+    light_factors_baseline(in, m, pts, model, hook);
 }
 
 namespace batch_detail {
@@ -528,9 +595,8 @@ void pow_int(const float* x, float e, float* out, size_t count) {
   pow_span<PowKind::whole>(x, e, out, count);
 }
 
-void light_batch_path(bool avx2, const LightingInputs& in, const SurfaceMaterial& m,
-                      const PointBatch& pts, SpecularModel model, float* out_r, float* out_g,
-                      float* out_b) {
+void light_batch_path(bool avx2, const LightingInputs& in, const Material& m, const PointBatch& pts,
+                      SpecularModel model, float* out_r, float* out_g, float* out_b) {
   if (avx2 && cpu_has_avx2())
     light_batch_avx2(in, m, pts, model, out_r, out_g, out_b);
   else

@@ -1,15 +1,23 @@
-// Renders a Scene into a scene-linear float RGBA image: vertex stage, clipping and setup,
-// binning, then per tile rasterization into a visibility buffer and a shading pass. The
+// Renders a Scene into a scene-linear float RGBA image. One frame is a list of named passes,
+// shared by render() and reshade():
+//   vertex -> setup (clip, triangle setup, binning) -> lighting (face- and vertex-lit
+//   colours) -> tiles (rasterize + shade, fused per tile) -> barrier -> post passes
+// (reshade() skips vertex and setup and does not rasterize). The
 // visibility is kept, so a change to shading-only parameters (materials, light colours,
 // spot exponent and cutoff, attenuation, shading model, light-model flags) re-shades without
 // rasterizing again. Does not do colour management or file output.
 #pragma once
 
+#include <tbb/task_arena.h>
+
 #include <cstddef>
 #include <memory>
+#include <vector>
 
 #include "glint/core/image.h"
+#include "glint/render/post_pass.h"
 #include "glint/scene/scene.h"
+#include "glint/shade/model.h"
 
 namespace glint::render {
 
@@ -17,6 +25,14 @@ struct RenderOptions {
   int threads = 0;            // tile-pass threads; 0 = all cores. The image does not depend on it.
   bool debug_layers = false;  // add per-term layers (ambient, diffuse, specular, emission)
   int debug_light = -1;       // with debug_layers: also n.l, spot and attenuation of this light
+  // The arena every pass runs in, shared by concurrent renders (a batch's jobs); the caller
+  // owns it and it outlives the call. nullptr: a fresh arena of `threads` threads.
+  tbb::task_arena* arena = nullptr;
+  // Image-space passes run in order after the tile pass (edge lines, outlines); none today.
+  std::vector<std::shared_ptr<const PostPass>> post_passes;
+  // The shading models, one row per ShadingModel in enum order: shade::kModels, or a copy
+  // with rows replaced (tests register a model this way).
+  shade::ModelTable models = shade::kModels;
 };
 
 // What visible-surface determination produced for one scene's geometry: transformed
@@ -30,9 +46,9 @@ struct RenderStats {
   size_t shaded = 0;                // shading-model evaluations (once per pixel and triangle)
   size_t covered_samples = 0;       // samples with a visible triangle
   // Wall time per stage, in milliseconds (these do depend on the machine).
-  double vertex_ms = 0, setup_ms = 0, lighting_ms = 0, tiles_ms = 0;
+  double vertex_ms = 0, setup_ms = 0, lighting_ms = 0, tiles_ms = 0, post_ms = 0;
   // The frame's large buffers, in bytes.
-  size_t geometry_bytes = 0;    // transformed vertices, indices, triangle -> object
+  size_t geometry_bytes = 0;    // transformed vertices, indices, triangle -> object, face normals
   size_t setup_bytes = 0;       // raster setup: snapped vertices, triangle records, bins
   size_t visibility_bytes = 0;  // triangle id and depth per sample
   size_t shading_bytes = 0;     // per-vertex / per-face lit colours of GL-style models

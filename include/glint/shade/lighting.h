@@ -35,13 +35,6 @@ struct EyeLight {
 // ignores it there). Evaluate once per frame, not per point.
 EyeLight to_eye(const Light& light, const mat4& view);
 
-struct SurfaceMaterial {
-  vec3 ambient{0.2f}, diffuse{0.8f}, specular{0.0f}, emission{0.0f};
-  vec3 shininess{0.0f};
-};
-
-SurfaceMaterial surface_material(const Material& m);
-
 enum class SpecularModel {
   blinn,       // max(n.h, 0)^s, h = normalize(L + v): GL's term (flat, gouraud, blinn_phong)
   reflection,  // max(r.v, 0)^s, r = 2(n.L)n - L: the Phong illumination model (phong)
@@ -65,8 +58,7 @@ struct LightingInputs {
 // finite factor (~8.5e37) instead of inf: clamped output saturates where a·a_l > 0. A zero
 // half vector (L = -v) gives no highlight; local viewer at p = 0 uses v = (0,0,1).
 // A term whose colour product is zero (material or light specular 0) is skipped.
-vec3 light_point(const LightingInputs& in, const SurfaceMaterial& m, vec3 p, vec3 n,
-                 SpecularModel model);
+vec3 light_point(const LightingInputs& in, const Material& m, vec3 p, vec3 n, SpecularModel model);
 
 // The same sum split into its terms, for debug layers: emission + ambient + diffuse +
 // specular == light_point's colour (to float rounding; the order of additions differs).
@@ -81,7 +73,7 @@ struct LightTerms {
   float focus_spot = 0.0f;
   float focus_attenuation = 0.0f;
 };
-LightTerms light_terms(const LightingInputs& in, const SurfaceMaterial& m, vec3 p, vec3 n,
+LightTerms light_terms(const LightingInputs& in, const Material& m, vec3 p, vec3 n,
                        SpecularModel model, int focus);
 
 // Batched lighting (src/shade/lighting_batch.cpp): light_point over many points at once, for
@@ -105,8 +97,36 @@ struct PointBatch {
 // Allocation-free; any count, 0 included. The outputs may be input arrays themselves (in
 // place, same index) but must not otherwise overlap them. Uses AVX2 where the CPU has it,
 // with results bit-identical to the baseline SSE2 path.
-void light_batch(const LightingInputs& in, const SurfaceMaterial& m, const PointBatch& pts,
+void light_batch(const LightingInputs& in, const Material& m, const PointBatch& pts,
                  SpecularModel model, float* out_r, float* out_g, float* out_b);
+
+// The per-light hook, for models that remap or quantise each light's contribution (cel,
+// Gooch): the same geometric terms as light_batch (bit for bit: L, attenuation, the spot
+// factor, n.L, the specular power), handed over light by light and block by block instead of
+// being summed into the GL colour. light_batch itself does not go through it, so the GL
+// models pay nothing for it.
+struct LightFactors {
+  size_t first = 0;                // index in the PointBatch of this block's point 0
+  size_t count = 0;                // points in this block (arrays below hold at least this many)
+  const float* n_dot_l = nullptr;  // raw n.L (unclamped; 0 where L = 0)
+  const float* k = nullptr;        // attenuation * spot; 0: the light adds nothing there
+  const float* specular[3] = {};   // x^shininess per channel (r.v or n.h per the model),
+                                   // meaningful where n.L > 0; all three null when the
+                                   // material or the light has no specular
+};
+
+class LightHook {
+ public:
+  virtual ~LightHook() = default;
+  // Called once per (block, light), lights in scene order for each block, blocks in order.
+  virtual void add_light(size_t light_index, const EyeLight& light, const LightFactors& f) = 0;
+};
+
+// Evaluates each light's factors over `pts` for material `m` and hands them to `hook`.
+// Allocation-free; any count. The emission and scene-ambient term (e + a·a_cs) is the
+// caller's, as is the sum.
+void light_batch_factors(const LightingInputs& in, const Material& m, const PointBatch& pts,
+                         SpecularModel model, LightHook& hook);
 
 // Internals of light_batch, exposed for its tests and benchmarks.
 namespace batch_detail {
@@ -118,9 +138,8 @@ inline constexpr float kPowIntMax = 128.0f;
 void pow_int(const float* x, float e, float* out, size_t count);
 // light_batch forced onto one path: `avx2` false = the baseline SSE2 code, true = the AVX2
 // code (only where cpu_has_avx2()).
-void light_batch_path(bool avx2, const LightingInputs& in, const SurfaceMaterial& m,
-                      const PointBatch& pts, SpecularModel model, float* out_r, float* out_g,
-                      float* out_b);
+void light_batch_path(bool avx2, const LightingInputs& in, const Material& m, const PointBatch& pts,
+                      SpecularModel model, float* out_r, float* out_g, float* out_b);
 bool cpu_has_avx2();
 }  // namespace batch_detail
 

@@ -13,7 +13,7 @@
 #include "glint/render/camera.h"
 #include "glint/render/render.h"
 #include "glint/scene/load.h"
-#include "render/shading_models.h"
+#include "render/interpolation.h"
 #include "render/vertex_stage.h"
 
 namespace glint::render {

@@ -47,8 +47,7 @@ struct Rgb {
   vec3 at(size_t i) const { return {r[i], g[i], b[i]}; }
 };
 
-Rgb run_batch(const LightingInputs& in, const SurfaceMaterial& m, const Soa& pts,
-              SpecularModel model) {
+Rgb run_batch(const LightingInputs& in, const Material& m, const Soa& pts, SpecularModel model) {
   Rgb out(pts.size());
   light_batch(in, m, pts.batch(), model, out.r.data(), out.g.data(), out.b.data());
   return out;
@@ -68,7 +67,7 @@ double relative_error(float got, float want) {
 }
 
 // Compares every point of a batch with light_point; returns the largest relative error.
-double expect_matches_scalar(const LightingInputs& in, const SurfaceMaterial& m, const Soa& pts,
+double expect_matches_scalar(const LightingInputs& in, const Material& m, const Soa& pts,
                              SpecularModel model, const std::string& what) {
   const Rgb out = run_batch(in, m, pts, model);
   double worst = 0.0;
@@ -92,7 +91,7 @@ double expect_matches_scalar(const LightingInputs& in, const SurfaceMaterial& m,
 
 struct Config {
   std::vector<EyeLight> lights;
-  SurfaceMaterial material;
+  Material material;
   bool local_viewer = false;
   LightingInputs inputs() const {
     LightingInputs in;
@@ -156,8 +155,8 @@ Soa random_points(std::mt19937& rng, size_t count, const std::vector<EyeLight>& 
   return s;
 }
 
-SurfaceMaterial random_material(std::mt19937& rng, int shininess_kind) {
-  SurfaceMaterial m;
+Material random_material(std::mt19937& rng, int shininess_kind) {
+  Material m;
   m.ambient = vec3(uniform(rng, 0, 0.5f), uniform(rng, 0, 0.5f), uniform(rng, 0, 0.5f));
   m.diffuse = vec3(uniform(rng, 0.1f, 1), uniform(rng, 0.1f, 1), uniform(rng, 0.1f, 1));
   m.specular = vec3(uniform(rng, 0.1f, 1), uniform(rng, 0.1f, 1), uniform(rng, 0.1f, 1));
@@ -209,7 +208,7 @@ TEST(LightBatch, MatchesLightPointInEveryConfiguration) {
   for (int kind = 0; kind < kShininessKinds; ++kind)
     for (bool local : {false, true})
       for (auto model : {SpecularModel::blinn, SpecularModel::reflection}) {
-        const SurfaceMaterial m = random_material(rng, kind);
+        const Material m = random_material(rng, kind);
         // Each light alone (so that every branch is exercised without the others masking it),
         // then all of them together.
         for (size_t li = 0; li <= all.size(); ++li) {
@@ -333,8 +332,8 @@ const vec3 kP(0.0f, 0.0f, -5.0f);
 const vec3 kN(0.0f, 0.0f, 1.0f);
 const vec3 kL(0.6f, 0.0f, 0.8f);
 
-SurfaceMaterial analytic_material(float shininess) {
-  SurfaceMaterial m;
+Material analytic_material(float shininess) {
+  Material m;
   m.ambient = {0.2f, 0.3f, 0.4f};
   m.diffuse = {0.5f, 0.6f, 0.7f};
   m.specular = {0.8f, 0.9f, 1.0f};
@@ -354,8 +353,7 @@ EyeLight analytic_light(LightType type) {
   return to_eye(l, mat4(1.0f));
 }
 
-vec3 batch_one(const LightingInputs& in, const SurfaceMaterial& m, vec3 p, vec3 n,
-               SpecularModel model) {
+vec3 batch_one(const LightingInputs& in, const Material& m, vec3 p, vec3 n, SpecularModel model) {
   Soa s;
   s.push(p, n);
   return run_batch(in, m, s, model).at(0);
@@ -398,7 +396,7 @@ TEST(LightBatch, AnalyticSpotInsideOutsideAndOnTheEdge) {
   EyeLight e = to_eye(l, mat4(1.0f));
   e.spot_direction = vec3(0.6f, 0.0f, -0.8f);
   const LightingInputs in{vec3(0.2f), false, std::span(&e, 1)};
-  const SurfaceMaterial m = analytic_material(10);
+  const Material m = analytic_material(10);
   // Inside: spot = 0.8^3 = 0.512, n.L = 1.
   expect_rgb(batch_one(in, m, kP, kN, SpecularModel::blinn),
              kBase + 0.512 * (kMa * kLa + kMd * kLd));
@@ -423,7 +421,7 @@ TEST(LightBatch, LightAtThePointIsFinite) {
   l.linear_attenuation = 1.0f;
   const EyeLight e = to_eye(l, mat4(1.0f));
   const LightingInputs in{vec3(0.2f), true, std::span(&e, 1)};
-  const SurfaceMaterial m = analytic_material(10);
+  const Material m = analytic_material(10);
   const vec3 got = batch_one(in, m, kP, kN, SpecularModel::blinn);
   const vec3 want = light_point(in, m, kP, kN, SpecularModel::blinn);
   EXPECT_EQ(got, want);

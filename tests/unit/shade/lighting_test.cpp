@@ -27,8 +27,8 @@ const vec3 kL(0.6f, 0.0f, 0.8f);
 constexpr double kNdotL = 0.8;
 const double kNdotH = std::sqrt(0.9);
 
-SurfaceMaterial material() {
-  SurfaceMaterial m;
+Material material() {
+  Material m;
   m.ambient = {0.2f, 0.3f, 0.4f};
   m.diffuse = {0.5f, 0.6f, 0.7f};
   m.specular = {0.8f, 0.9f, 1.0f};
@@ -88,7 +88,7 @@ struct Rig {
   }
 };
 
-void expect_terms(const Rig& s, const SurfaceMaterial& m, vec3 p, vec3 n, SpecularModel model,
+void expect_terms(const Rig& s, const Material& m, vec3 p, vec3 n, SpecularModel model,
                   const Expected& want) {
   const LightTerms t = light_terms(s.in, m, p, n, model, 0);
   expect_rgb(t.emission, want.emission, "emission");
@@ -155,7 +155,7 @@ EyeLight exact_spot(float cos_cutoff, float exponent) {
 }
 
 TEST(Lighting, SpotCutoffEdgeIsStrict) {
-  const SurfaceMaterial m = material();
+  const Material m = material();
   auto spot_of = [&](float cos_cutoff) {
     const EyeLight e = exact_spot(cos_cutoff, 3.0f);
     LightingInputs in;
@@ -284,7 +284,7 @@ TEST(Lighting, ReflectionVersusHalfVectorSpecular) {
 }
 
 TEST(Lighting, PerChannelShininess) {
-  SurfaceMaterial m = material();
+  Material m = material();
   m.shininess = {1.0f, 10.0f, 100.0f};
   const Rig s({point_light()});
   const LightTerms t = light_terms(s.in, m, kP, kN, SpecularModel::blinn, 0);
@@ -299,7 +299,7 @@ TEST(Lighting, PerChannelShininess) {
 }
 
 TEST(Lighting, ShininessZeroGivesFullSpecularWhereLit) {
-  SurfaceMaterial m = material();
+  Material m = material();
   m.shininess = vec3(0.0f);
   for (auto model : {SpecularModel::blinn, SpecularModel::reflection}) {
     // Lit: x^0 = 1.
@@ -414,7 +414,7 @@ TEST(Lighting, LightPointEqualsTheSumOfTheTerms) {
     if (l.type == LightType::directional) l.linear_attenuation = l.quadratic_attenuation = 0;
     ls.push_back(l);
   }
-  SurfaceMaterial m = material();
+  Material m = material();
   m.shininess = {8.0f, 16.0f, 24.0f};
   for (bool local : {false, true})
     for (auto model : {SpecularModel::blinn, SpecularModel::reflection})
@@ -502,24 +502,14 @@ TEST(ToEye, LookAtCameraAndFlags) {
   EXPECT_EQ(f.diffuse, l.diffuse);
 }
 
-TEST(SurfaceMaterial, CopiesFields) {
-  Material m;
-  m.name = "x";
-  m.ambient = {0.1f, 0.2f, 0.3f};
-  m.diffuse = {0.4f, 0.5f, 0.6f};
-  m.specular = {0.7f, 0.8f, 0.9f};
-  m.emission = {0.05f, 0.06f, 0.07f};
-  m.shininess = {3.0f, 4.0f, 5.0f};
-  const SurfaceMaterial s = surface_material(m);
-  EXPECT_EQ(s.ambient, m.ambient);
-  EXPECT_EQ(s.diffuse, m.diffuse);
-  EXPECT_EQ(s.specular, m.specular);
-  EXPECT_EQ(s.emission, m.emission);
-  EXPECT_EQ(s.shininess, m.shininess);
-  const SurfaceMaterial d = surface_material(Material{});  // GL's defaults
+// The lighting functions take the scene's Material itself (there is no second material type);
+// its defaults are GL's.
+TEST(Material, DefaultsAreGl) {
+  const Material d;
   EXPECT_EQ(d.ambient, vec3(0.2f));
   EXPECT_EQ(d.diffuse, vec3(0.8f));
   EXPECT_EQ(d.specular, vec3(0.0f));
+  EXPECT_EQ(d.emission, vec3(0.0f));
   EXPECT_EQ(d.shininess, vec3(0.0f));
 }
 
