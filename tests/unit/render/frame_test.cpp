@@ -104,6 +104,33 @@ TEST(ModelTable, ATestModelRegisteredInOneRowRenders) {
   EXPECT_TRUE(same_bits(reshade(*r.visible, s, {}), gl));
 }
 
+TEST(DebugLayers, LeaveTheColourBitForBitAsWithout) {
+  // One shading path: the debug layers add channels and change nothing in R, G, B (before,
+  // the per-sample models went through the scalar light_point when the layers were on).
+  const Scene s = scene_from(R"(glint 1
+image { size 80 60  samples 4 }
+camera { position [0 0.5 4] }
+lighting { two_sided on }
+light key spot { position [1 2 3]  direction [-0.3 -0.5 -1]  cutoff 30deg  exponent 5 }
+light bulb point { position [-1 1 2]  attenuation [1 0.2 0.1]  diffuse [0.5 0.4 0.3] }
+material m { diffuse [0.6 0.4 0.3]  specular [1 1 1]  shininess 17.5  back { diffuse [0.2 0.7 0.2] } }
+object a { icosphere 3  translate [-1 0 0]  scale 0.7  material m  shading phong }
+object b { icosphere 2  translate [0.5 0 0]  scale 0.7  material m  shading blinn_phong }
+object c { cube 2  translate [1.5 0 0]  scale 0.4  material m  shading flat }
+object d { plane 2  translate [0 -1 0]  scale 3  material m  shading gouraud }
+)");
+  const FloatImage plain = render(s, {}).image;
+  RenderOptions opt;
+  opt.debug_layers = true;
+  opt.debug_light = 1;
+  const FloatImage debug = render(s, opt).image;
+  ASSERT_EQ(debug.channels(), 19);
+  for (int y = 0; y < plain.height; ++y)
+    for (int x = 0; x < plain.width; ++x)
+      ASSERT_EQ(std::memcmp(plain.pixel(x, y), debug.pixel(x, y), 4 * sizeof(float)), 0)
+          << x << "," << y;
+}
+
 // A post pass that checks what it sees and marks every covered pixel whose triangle faces
 // the eye (face normal z > 0) by setting its alpha to 0.5.
 class MarkFrontFacing : public PostPass {
