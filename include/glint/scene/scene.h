@@ -20,6 +20,8 @@ enum class ShadingModel {
   gouraud,         // per-vertex GL lighting, colours interpolated perspective-correctly
   phong,           // per-sample lighting, reflection-vector specular (r.v)^s
   blinn_phong,     // per-sample lighting, half-vector specular (n.h)^s (GL's term)
+  gooch,           // per-sample cool-to-warm tones (Gooch et al. 1998) + Phong highlight
+  cel,             // per-sample diffuse quantised into bands or a palette, thresholded highlight
 };
 
 enum class LightType { point, directional, spot };
@@ -47,6 +49,20 @@ struct Light {
   FileLoc loc = kNoLoc;
 };
 
+// Gooch shading's two tones (shading gooch): warm faces the light, cool faces away.
+struct GoochTones {
+  vec3 cool{0.0f};
+  vec3 warm{0.0f};
+};
+
+// Cel shading's ramp (shading cel): `bands` equal bands, or, when `thresholds` is not empty,
+// ascending thresholds on the diffuse intensity with one more palette colour than thresholds.
+struct CelRamp {
+  int bands = 3;
+  std::vector<float> thresholds;
+  std::vector<vec3> palette;
+};
+
 struct Material {
   std::string name;
   vec3 ambient{0.2f};
@@ -54,6 +70,9 @@ struct Material {
   vec3 specular{0.0f};
   vec3 emission{0.0f};
   vec3 shininess{0.0f};  // per RGB channel; a single number fills all three
+  // gooch: the tones; unset = the paper's defaults from `diffuse` (shade::gooch_tones).
+  std::optional<GoochTones> gooch;
+  CelRamp cel;  // cel
   FileLoc loc = kNoLoc;
 };
 

@@ -72,9 +72,11 @@ void shade_flat_provoking(const ShadeContext& ctx, const SurfaceBatch& batch, Co
 void shade_gouraud(const ShadeContext& ctx, const SurfaceBatch& batch, ColourOut out);
 void shade_phong(const ShadeContext& ctx, const SurfaceBatch& batch, ColourOut out);
 void shade_blinn_phong(const ShadeContext& ctx, const SurfaceBatch& batch, ColourOut out);
+void shade_gooch(const ShadeContext& ctx, const SurfaceBatch& batch, ColourOut out);
+void shade_cel(const ShadeContext& ctx, const SurfaceBatch& batch, ColourOut out);
 
 // The one switch: a row per ShadingModel, in enum order.
-inline constexpr std::array<ModelTraits, 5> kModels = {{
+inline constexpr std::array<ModelTraits, 7> kModels = {{
     {ShadingModel::flat, "flat", LitAt::face, Fetch::face, SpecularModel::blinn, &shade_flat},
     {ShadingModel::flat_provoking, "flat_provoking", LitAt::vertex, Fetch::provoking,
      SpecularModel::blinn, &shade_flat_provoking},
@@ -84,6 +86,9 @@ inline constexpr std::array<ModelTraits, 5> kModels = {{
      &shade_phong},
     {ShadingModel::blinn_phong, "blinn_phong", LitAt::sample, Fetch::computed, SpecularModel::blinn,
      &shade_blinn_phong},
+    {ShadingModel::gooch, "gooch", LitAt::sample, Fetch::computed, SpecularModel::reflection,
+     &shade_gooch},
+    {ShadingModel::cel, "cel", LitAt::sample, Fetch::computed, SpecularModel::blinn, &shade_cel},
 }};
 
 // A table a render uses (RenderOptions::models): kModels, or a copy with rows replaced.

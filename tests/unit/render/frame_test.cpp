@@ -131,6 +131,18 @@ object d { plane 2  translate [0 -1 0]  scale 3  material m  shading gouraud }
           << x << "," << y;
 }
 
+TEST(ModelTable, GoochRendersThroughItsRow) {
+  // The box's front face looks straight at the camera and the light (n.l = 1): pure warm,
+  // the paper's k_yellow + beta·k_d from diffuse [0.5 0.25 0.125].
+  Scene s = scene_from(kScene);
+  for (Object& o : s.objects) o.shading = ShadingModel::gooch;
+  const FloatImage img = render(s, {}).image;
+  const float* box = img.pixel(20, 24);
+  EXPECT_NEAR(box[0], 0.4f + 0.6f * 0.5f, 1e-6f);
+  EXPECT_NEAR(box[1], 0.4f + 0.6f * 0.25f, 1e-6f);
+  EXPECT_NEAR(box[2], 0.6f * 0.125f, 1e-6f);
+}
+
 // A post pass that checks what it sees and marks every covered pixel whose triangle faces
 // the eye (face normal z > 0) by setting its alpha to 0.5.
 class MarkFrontFacing : public PostPass {

@@ -14,7 +14,7 @@ namespace glint::shade {
 namespace {
 
 TEST(ModelTraits, OneRowPerModelInEnumOrder) {
-  ASSERT_EQ(kModels.size(), 5u);
+  ASSERT_EQ(kModels.size(), 7u);
   for (size_t i = 0; i < kModels.size(); ++i) EXPECT_EQ(size_t(kModels[i].model), i);
   EXPECT_EQ(traits(ShadingModel::flat).lit_at, LitAt::face);
   EXPECT_EQ(traits(ShadingModel::flat).fetch, Fetch::face);
@@ -159,6 +159,7 @@ TEST(ModelTraits, GlModelsAreTheClampedFixedFunctionEquation) {
   const Rig rig = make_rig(false, vec3(20.0f), 70);
   const size_t n = rig.px.size();
   for (const ModelTraits& t : kModels) {
+    if (t.model == ShadingModel::gooch || t.model == ShadingModel::cel) continue;  // not GL
     std::vector<float> r(n), g(n), b(n), er(n), eg(n), eb(n);
     const ShadeContext ctx{&rig.in, true};
     t.shade(ctx, {rig.batch(), &rig.m}, {r.data(), g.data(), b.data()});
