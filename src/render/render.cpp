@@ -1,5 +1,6 @@
 #include "glint/render/render.h"
 
+#include <tbb/blocked_range.h>
 #include <tbb/blocked_range2d.h>
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/info.h>
@@ -19,6 +20,9 @@
 
 namespace glint::render {
 namespace {
+
+// Triangles per task when post passes get their face normals.
+constexpr size_t kFaceNormalGrain = 4096;
 
 int resolve_threads(int requested) {
   return requested > 0 ? requested : tbb::info::default_concurrency();
@@ -141,14 +145,27 @@ RegionCounts tile_pass(const ShadingState& state, const VisibleFrame& frame,
   return {shaded, covered};
 }
 
-VisibleView visible_view(const VisibleFrame& f, std::vector<uint32_t>& ranges) {
+// Frame-wide arrays a post pass sees that the frame does not keep (made only for post passes).
+struct ViewStorage {
+  std::vector<vec3> face_normals;
+  std::vector<uint32_t> ranges;
+};
+
+VisibleView visible_view(const VisibleFrame& f, ViewStorage& store) {
   VisibleView v;
   v.width = f.visibility.width;
   v.height = f.visibility.height;
   v.samples = f.visibility.samples;
   v.ids = {f.visibility.ids.data(), f.visibility.ids.size()};
   v.depth = {f.visibility.depth.data(), f.visibility.depth.size()};
-  v.face_normals = {f.face_normal.data(), f.face_normal.size()};
+  const size_t nt = f.triangle_object.size();
+  store.face_normals.resize(nt);
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, nt, kFaceNormalGrain),
+                    [&](const tbb::blocked_range<size_t>& r) {
+                      for (size_t t = r.begin(); t < r.end(); ++t)
+                        store.face_normals[t] = eye_face_normal(f, uint32_t(t));
+                    });
+  v.face_normals = store.face_normals;
   v.triangle_object = {f.triangle_object.data(), f.triangle_object.size()};
   v.indices = {f.indices.data(), f.indices.size()};
   v.clip = {f.clip.data(), f.clip.size()};
@@ -156,6 +173,7 @@ VisibleView visible_view(const VisibleFrame& f, std::vector<uint32_t>& ranges) {
   v.view = f.view;
   v.projection = f.projection;
   const size_t n = f.ranges.size();
+  std::vector<uint32_t>& ranges = store.ranges;
   ranges.resize(3 * n);
   for (size_t i = 0; i < n; ++i) {
     ranges[i] = f.ranges[i].first_triangle;
@@ -172,8 +190,8 @@ VisibleView visible_view(const VisibleFrame& f, std::vector<uint32_t>& ranges) {
 void post_passes(const Scene& scene, const RenderOptions& options, const VisibleFrame& frame,
                  FloatImage& image) {
   if (options.post_passes.empty()) return;
-  std::vector<uint32_t> ranges;
-  const VisibleView view = visible_view(frame, ranges);
+  ViewStorage store;
+  const VisibleView view = visible_view(frame, store);
   for (const auto& pass : options.post_passes) pass->run(scene, view, image);
 }
 
@@ -219,10 +237,9 @@ void render(const Scene& scene, const RenderOptions& options, RenderResult& resu
     const raster::FrameSetup& setup = *f.setup;
     result.stats.triangles = f.triangle_object.size();
     result.stats.triangles_rasterized = raster::setup_triangle_count(setup);
-    result.stats.geometry_bytes =
-        f.clip.size() * sizeof(vec4) +
-        (f.eye_position.size() + f.eye_normal.size() + f.face_normal.size()) * sizeof(vec3) +
-        (f.indices.size() + f.triangle_object.size()) * sizeof(uint32_t);
+    result.stats.geometry_bytes = f.clip.size() * sizeof(vec4) +
+                                  (f.eye_position.size() + f.eye_normal.size()) * sizeof(vec3) +
+                                  (f.indices.size() + f.triangle_object.size()) * sizeof(uint32_t);
     result.stats.setup_bytes = raster::setup_memory_bytes(setup);
     result.stats.visibility_bytes =
         f.visibility.ids.size() * sizeof(uint32_t) + f.visibility.depth.size() * sizeof(float);

@@ -9,6 +9,7 @@
 #include "glint/raster/sample_pattern.h"
 #include "glint/raster/visibility.h"
 #include "render/interpolation.h"
+#include "render/vertex_stage.h"
 
 namespace glint::render {
 namespace {
@@ -55,7 +56,7 @@ inline SurfacePoint surface_point(const VisibleFrame& f, shade::Fetch fetch, uin
       break;
     case shade::Fetch::face:
       s.p = f.eye_position[idx[2]];
-      s.n = f.face_normal[tri];
+      s.n = eye_face_normal(f, tri);
       break;
   }
   if (back) s.n = -s.n;
@@ -125,29 +126,29 @@ void prepare_shading(const Scene& scene, const RenderOptions& options, const Vis
     const bool vertex = s.model->lit_at == shade::LitAt::vertex;
     const size_t first = vertex ? r.first_vertex : r.first_triangle;
     const size_t count = vertex ? r.vertex_count : r.triangle_count;
-    tbb::parallel_for(tbb::blocked_range<size_t>(first, first + count, kLightingGrain),
-                      [&](const tbb::blocked_range<size_t>& br) {
-                        const size_t b0 = br.begin(), n = br.size();
-                        auto point = [&](bool back) {
-                          return [&, back](size_t i) {
-                            const size_t k = b0 + i;
-                            // face-lit: at the provoking (last) vertex, with the face normal.
-                            const vec3 p = vertex ? frame.eye_position[k]
-                                                  : frame.eye_position[frame.indices[3 * k + 2]];
-                            const vec3 nn = vertex ? frame.eye_normal[k] : frame.face_normal[k];
-                            return std::pair<vec3, vec3>(p, back ? -nn : nn);
-                          };
-                        };
-                        FrameVector<vec3>& front_out =
-                            vertex ? state.vertex_front : state.face_front;
-                        FrameVector<vec3>& back_out = vertex ? state.vertex_back : state.face_back;
-                        PointScratch sc;
-                        shade_points(state, *s.model, s.front, n, sc, point(false),
-                                     [&](size_t i, vec3 c) { front_out[b0 + i] = c; });
-                        if (state.two_sided)
-                          shade_points(state, *s.model, s.back, n, sc, point(true),
-                                       [&](size_t i, vec3 c) { back_out[b0 + i] = c; });
-                      });
+    tbb::parallel_for(
+        tbb::blocked_range<size_t>(first, first + count, kLightingGrain),
+        [&](const tbb::blocked_range<size_t>& br) {
+          const size_t b0 = br.begin(), n = br.size();
+          auto point = [&](bool back) {
+            return [&, back](size_t i) {
+              const size_t k = b0 + i;
+              // face-lit: at the provoking (last) vertex, with the face normal.
+              const vec3 p =
+                  vertex ? frame.eye_position[k] : frame.eye_position[frame.indices[3 * k + 2]];
+              const vec3 nn = vertex ? frame.eye_normal[k] : eye_face_normal(frame, uint32_t(k));
+              return std::pair<vec3, vec3>(p, back ? -nn : nn);
+            };
+          };
+          FrameVector<vec3>& front_out = vertex ? state.vertex_front : state.face_front;
+          FrameVector<vec3>& back_out = vertex ? state.vertex_back : state.face_back;
+          PointScratch sc;
+          shade_points(state, *s.model, s.front, n, sc, point(false),
+                       [&](size_t i, vec3 c) { front_out[b0 + i] = c; });
+          if (state.two_sided)
+            shade_points(state, *s.model, s.back, n, sc, point(true),
+                         [&](size_t i, vec3 c) { back_out[b0 + i] = c; });
+        });
   });
 }
 

@@ -38,6 +38,13 @@ float rescale_normal_factor(const mat4& model_view) {
   return f > 0.0f ? 1.0f / std::sqrt(f) : 1.0f;
 }
 
+vec3 eye_face_normal(const VisibleFrame& frame, uint32_t tri) {
+  const uint32_t oi = frame.triangle_object[tri];
+  const ObjectRange& r = frame.ranges[oi];
+  const vec3 n = frame.key.objects[oi].mesh->face_normals[tri - r.first_triangle];
+  return apply_policy(r.normal_matrix * n, r.normals, r.rescale);
+}
+
 void run_vertex_stage(const Scene& scene, VisibleFrame& frame) {
   frame.view = view_matrix(scene.camera);
   frame.projection = projection_matrix(scene.camera, scene.image.width, scene.image.height);
@@ -62,7 +69,6 @@ void run_vertex_stage(const Scene& scene, VisibleFrame& frame) {
   frame.eye_normal.resize(vertices);
   frame.indices.resize(triangles * 3);
   frame.triangle_object.resize(triangles);
-  frame.face_normal.resize(triangles);
 
   tbb::parallel_for(size_t(0), scene.objects.size(), [&](size_t oi) {
     const Object& o = scene.objects[oi];
@@ -88,19 +94,15 @@ void run_vertex_stage(const Scene& scene, VisibleFrame& frame) {
                               apply_policy(normal_matrix * mesh.normals[v], o.normals, rescale);
                         }
                       });
-    tbb::parallel_for(
-        tbb::blocked_range<size_t>(0, mesh.triangle_count(), kVertexGrain),
-        [&](const tbb::blocked_range<size_t>& br) {
-          for (size_t t = br.begin(); t < br.end(); ++t) {
-            const size_t g = r.first_triangle + t;
-            for (int k = 0; k < 3; ++k)
-              frame.indices[3 * g + k] = r.first_vertex + mesh.indices[3 * t + k];
-            frame.triangle_object[g] = uint32_t(oi);
-            // A mesh without face normals (none is built so) gets zero ones.
-            const vec3 fn = t < mesh.face_normals.size() ? mesh.face_normals[t] : vec3(0.0f);
-            frame.face_normal[g] = apply_policy(normal_matrix * fn, o.normals, rescale);
-          }
-        });
+    tbb::parallel_for(tbb::blocked_range<size_t>(0, mesh.triangle_count(), kVertexGrain),
+                      [&](const tbb::blocked_range<size_t>& br) {
+                        for (size_t t = br.begin(); t < br.end(); ++t) {
+                          const size_t g = r.first_triangle + t;
+                          for (int k = 0; k < 3; ++k)
+                            frame.indices[3 * g + k] = r.first_vertex + mesh.indices[3 * t + k];
+                          frame.triangle_object[g] = uint32_t(oi);
+                        }
+                      });
   });
 }
 

@@ -28,7 +28,7 @@ struct ObjectRange {
 // What must be equal between two scenes for visibility to be reusable.
 struct GeometryKey {
   struct ObjectKey {
-    std::shared_ptr<const geom::Mesh> mesh;  // kept alive for the comparison
+    std::shared_ptr<const geom::Mesh> mesh;  // kept alive for the comparison and face normals
     mat4 model;
     CullMode cull;
     NormalsPolicy normals;
@@ -50,8 +50,6 @@ class VisibleFrame {
   FrameVector<vec3> eye_normal;           // per vertex, after the normals policy
   FrameVector<uint32_t> indices;          // frame-wide vertex indices, 3 per triangle
   FrameVector<uint32_t> triangle_object;  // per triangle: index into ranges / scene objects
-  FrameVector<vec3> face_normal;          // per triangle, eye space, after the normals policy (flat
-                                          // shading and post passes read it; never the Scene)
   raster::VisibilityBuffer visibility;
   raster::FrameSetupPtr setup;  // kept only to lend its buffers to the next frame's setup
 };

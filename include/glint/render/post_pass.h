@@ -22,7 +22,8 @@ struct VisibleView {
   std::span<const uint32_t> ids;  // triangle id | raster::kBackFacingBit, or kEmptySample
   std::span<const float> depth;   // window-space depth in [0, 1]
   // Per frame triangle (an id & raster::kTriangleIdMask):
-  std::span<const vec3> face_normals;         // eye space, after the object's normals policy
+  std::span<const vec3> face_normals;         // eye space, after the object's normals policy (made
+                                              // for the post passes only, once per frame)
   std::span<const uint32_t> triangle_object;  // index into Scene::objects
   std::span<const uint32_t> indices;          // its 3 frame vertices
   // Per frame vertex:

@@ -48,7 +48,7 @@ struct RenderStats {
   // Wall time per stage, in milliseconds (these do depend on the machine).
   double vertex_ms = 0, setup_ms = 0, lighting_ms = 0, tiles_ms = 0, post_ms = 0;
   // The frame's large buffers, in bytes.
-  size_t geometry_bytes = 0;    // transformed vertices, indices, triangle -> object, face normals
+  size_t geometry_bytes = 0;    // transformed vertices, indices, triangle -> object
   size_t setup_bytes = 0;       // raster setup: snapped vertices, triangle records, bins
   size_t visibility_bytes = 0;  // triangle id and depth per sample
   size_t shading_bytes = 0;     // per-vertex / per-face lit colours of GL-style models
