@@ -38,10 +38,10 @@ float rescale_normal_factor(const mat4& model_view) {
   return f > 0.0f ? 1.0f / std::sqrt(f) : 1.0f;
 }
 
-vec3 eye_face_normal(const VisibleFrame& frame, const Scene& scene, uint32_t tri) {
+vec3 eye_face_normal(const VisibleFrame& frame, uint32_t tri) {
   const uint32_t oi = frame.triangle_object[tri];
   const ObjectRange& r = frame.ranges[oi];
-  const vec3 n = scene.objects[oi].mesh->face_normals[tri - r.first_triangle];
+  const vec3 n = frame.key.objects[oi].mesh->face_normals[tri - r.first_triangle];
   return apply_policy(r.normal_matrix * n, r.normals, r.rescale);
 }
 
