@@ -1,27 +1,29 @@
 #include <cstdio>
-#include <cstdlib>
 
 #include "cli/commands.h"
-#include "cli/scene_loading.h"
+#include "cli/job_printing.h"
+#include "glint/batch/job.h"
 
 namespace glint::cli {
 
 int run_check(const CheckArgs& args) {
-  std::vector<scene::ParamOverride> overrides;
-  if (!parse_sets(args.sets, overrides)) return kExitScene;
-  const char* env = std::getenv("OCIO");
-  const color::ColorPipeline pipeline = color::ColorPipeline::open(args.ocio, env ? env : "");
-  int bad = 0;
+  batch::Job job;
+  job.mode = batch::JobMode::check;
+  if (!parse_sets(args.sets, job.overrides)) return kExitScene;
+  job.color.ocio_config = args.ocio;
+  job.color.env_ocio = env_ocio();
+  job.warnings_as_errors = args.werror;
+  std::vector<batch::JobStatus> statuses;
   for (const std::string& path : args.scenes) {
-    SourceManager sources;
-    const std::optional<Scene> scene = load_and_report(path, overrides, sources);
-    if (scene && check_output_names(*scene, pipeline, sources)) {
-      if (args.verbosity != Verbosity::quiet) std::printf("%s: ok\n", path.c_str());
-    } else {
-      ++bad;
+    job.scene_path = path;
+    const batch::JobResult result = batch::run_job(job);
+    print_diagnostics(result);
+    if (result.status == batch::JobStatus::ok && args.verbosity != Verbosity::quiet) {
+      std::printf("%s: ok\n", path.c_str());
     }
+    statuses.push_back(result.status);
   }
-  return bad == 0 ? kExitOk : kExitScene;
+  return combined_exit_code(statuses);
 }
 
 }  // namespace glint::cli

@@ -1,5 +1,6 @@
-// The glint command-line subcommands. The CLI is the only code that prints or picks an exit
-// code: 0 ok, 1 runtime or I/O failure, 2 scene or usage error.
+// The glint command-line subcommands: argv -> batch::Job -> run_job -> printed diagnostics and
+// "wrote X" -> exit code. The CLI is the only code that prints or picks an exit code: 0 ok,
+// 1 runtime or I/O failure, 2 scene or usage error.
 #pragma once
 
 #include <string>
@@ -23,6 +24,7 @@ struct RenderArgs {
   int bit_depth = 0;
   bool debug_layers = false;
   std::string debug_light;
+  bool werror = false;  // warnings are errors
   Verbosity verbosity = Verbosity::normal;
 };
 
@@ -30,6 +32,7 @@ struct CheckArgs {
   std::vector<std::string> scenes;
   std::vector<std::string> sets;
   std::string ocio;
+  bool werror = false;
   Verbosity verbosity = Verbosity::normal;
 };
 

@@ -49,6 +49,7 @@ int main(int argc, char** argv) {
                    "EXR: also n.l, spot factor and attenuation of this light (implies "
                    "--debug-layers)")
       ->type_name("NAME");
+  render->add_flag("--werror", r.werror, "Treat warnings as errors (exit 2)");
   auto* rq = render->add_flag("-q,--quiet")->description("Print only errors");
   auto* rv = render->add_flag("-v,--verbose")->description("Print timings and statistics");
   rq->excludes(rv);
@@ -63,6 +64,7 @@ int main(int argc, char** argv) {
                    "OpenColorIO config to check output names against (default: $OCIO, else "
                    "built-in)")
       ->type_name("CONFIG");
+  check->add_flag("--werror", c.werror, "Treat warnings as errors (exit 2)");
   auto* cq = check->add_flag("-q,--quiet")->description("Print only errors");
 
   try {

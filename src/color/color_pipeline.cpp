@@ -1,4 +1,5 @@
-// The one file that talks to OpenColorIO: OCIO exceptions become glint::Error here.
+// The one file that talks to OpenColorIO: OCIO exceptions become diagnostics (or, for the
+// throwing entry points, glint::Error) here.
 #include "glint/color/color_pipeline.h"
 
 #include <OpenColorIO/OpenColorIO.h>
@@ -30,11 +31,24 @@ std::string lower(std::string s) {
   return s;
 }
 
-// `unknown display "x" in <config>; did you mean "y"? valid displays: "a", "b"`
+// A name the config does not have, reported where it was written:
+//   message `unknown display "x" in <config>`, hint `did you mean "y"? valid displays: "a", "b"`
+// what() joins message and hint with "; " for the throwing entry points.
+struct NameError : Error {
+  NameError(std::string message_text, std::string hint_text, FileLoc where)
+      : Error(hint_text.empty() ? message_text : message_text + "; " + hint_text),
+        message(std::move(message_text)),
+        hint(std::move(hint_text)),
+        loc(where) {}
+  std::string message;
+  std::string hint;
+  FileLoc loc;
+};
+
 [[noreturn]] void throw_unknown(const std::string& what, const std::string& name,
                                 const std::vector<std::string>& choices,
-                                const std::string& config) {
-  std::string msg = "unknown " + what + " \"" + name + "\" in " + config;
+                                const std::string& config, FileLoc loc = kNoLoc) {
+  const std::string msg = "unknown " + what + " \"" + name + "\" in " + config;
   const std::string key = lower(name);
   const std::string* best = nullptr;
   size_t best_distance = 0;
@@ -56,12 +70,12 @@ std::string lower(std::string s) {
       }
     }
   }
-  msg += best ? "; did you mean \"" + *best + "\"?" : std::string(";");
-  msg += " valid " + what + "s:";
+  std::string hint = best ? "did you mean \"" + *best + "\"? " : std::string();
+  hint += "valid " + what + "s:";
   for (size_t i = 0; i < choices.size(); ++i) {
-    msg += (i ? ", \"" : " \"") + choices[i] + "\"";
+    hint += (i ? ", \"" : " \"") + choices[i] + "\"";
   }
-  throw Error(msg);
+  throw NameError(msg, hint, loc);
 }
 
 // Exact match first, then case-insensitive (OCIO's own colour-space lookup is too).
@@ -299,11 +313,16 @@ ColorPipeline::Processor ColorPipeline::processor(const OutputTransform& output)
   try {
     if (!output.colorspace.empty()) {
       if (!output.display.empty() || !output.view.empty()) {
-        throw Error("an output colour space (\"" + output.colorspace +
-                    "\") excludes a display/view; give one or the other");
+        throw NameError("an output colour space (\"" + output.colorspace +
+                            "\") excludes a display/view",
+                        "give one or the other",
+                        output.display.empty() ? output.view_loc : output.display_loc);
       }
       auto cs = cfg->getColorSpace(output.colorspace.c_str());  // also finds aliases
-      if (!cs) throw_unknown("colour space", output.colorspace, colorspaces(), describe());
+      if (!cs) {
+        throw_unknown("colour space", output.colorspace, colorspaces(), describe(),
+                      output.colorspace_loc);
+      }
       result.m_resolved.colorspace = cs->getName();
       result.m_label = cs->getName();
       proc = cfg->getProcessor(m_linear_source.c_str(), cs->getName());
@@ -311,11 +330,14 @@ ColorPipeline::Processor ColorPipeline::processor(const OutputTransform& output)
       const std::vector<std::string> all = displays();
       const std::string display = output.display.empty() ? default_display() : output.display;
       const std::string* d = find_name(all, display);
-      if (!d) throw_unknown("display", display, all, describe());
+      if (!d) throw_unknown("display", display, all, describe(), output.display_loc);
       const std::vector<std::string> vs = views(*d);
       const std::string view = output.view.empty() ? default_view(*d) : output.view;
       const std::string* v = find_name(vs, view);
-      if (!v) throw_unknown("view", view, vs, describe() + " for display \"" + *d + "\"");
+      if (!v) {
+        throw_unknown("view", view, vs, describe() + " for display \"" + *d + "\"",
+                      output.view_loc);
+      }
       result.m_resolved.display = *d;
       result.m_resolved.view = *v;
       result.m_label = *d + " / " + *v;
@@ -333,6 +355,33 @@ ColorPipeline::Processor ColorPipeline::processor(const OutputTransform& output)
                 e.what());
   }
   return result;
+}
+
+std::optional<ColorPipeline::Processor> ColorPipeline::processor(const OutputTransform& output,
+                                                                 Diagnostics& diags) const {
+  try {
+    return processor(output);
+  } catch (const NameError& e) {
+    diags.error(e.loc, e.message, e.hint);
+  } catch (const Error& e) {
+    // OCIO refused a transform between names it knows: report it at the first name given.
+    const FileLoc loc = !output.colorspace.empty() ? output.colorspace_loc
+                        : !output.display.empty()  ? output.display_loc
+                                                   : output.view_loc;
+    diags.error(loc, e.what());
+  }
+  return std::nullopt;
+}
+
+std::optional<ColorPipeline> ColorPipeline::open(const std::string& config_path,
+                                                 const std::string& env_ocio,
+                                                 Diagnostics& diags) {
+  try {
+    return open(config_path, env_ocio);
+  } catch (const Error& e) {
+    diags.error(kNoLoc, e.what());
+  }
+  return std::nullopt;
 }
 
 std::string ColorPipeline::serialize() const {

@@ -1,4 +1,5 @@
-// The one file that talks to OpenImageIO: OIIO's bool + geterror() become glint::Error here.
+// The one file that talks to OpenImageIO: OIIO's bool + geterror() become diagnostics (or, for
+// the throwing entry points, glint::Error) here.
 #include "glint/io/image_writer.h"
 
 #include <OpenImageIO/imageio.h>
@@ -24,39 +25,13 @@ namespace fs = std::filesystem;
 
 namespace {
 
-enum class Format { exr, png, tiff, jpeg, unknown };
+using Format = ImageFormat;
 
 // Attempts at a free temporary name before giving up (others writing the same file).
 constexpr int kMaxTempAttempts = 1000;
 
 std::string quoted(const std::string& s) {
   return "\"" + s + "\"";
-}
-
-Format format_of(const std::string& path) {
-  std::string ext = fs::path(path).extension().string();
-  for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
-  if (ext == ".exr") return Format::exr;
-  if (ext == ".png") return Format::png;
-  if (ext == ".tif" || ext == ".tiff") return Format::tiff;
-  if (ext == ".jpg" || ext == ".jpeg") return Format::jpeg;
-  return Format::unknown;
-}
-
-const char* format_name(Format f) {
-  switch (f) {
-    case Format::exr:
-      return "EXR";
-    case Format::png:
-      return "PNG";
-    case Format::tiff:
-      return "TIFF";
-    case Format::jpeg:
-      return "JPEG";
-    case Format::unknown:
-      break;
-  }
-  return "unknown";
 }
 
 [[noreturn]] void throw_unsupported(const std::string& path) {
@@ -226,12 +201,43 @@ std::unique_ptr<OIIO::ImageInput> open_input(const std::string& path) {
 
 }  // namespace
 
+std::string lowercase_extension(const std::string& path) {
+  std::string ext = fs::path(path).extension().string();
+  for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
+  return ext;
+}
+
+ImageFormat image_format(const std::string& path) {
+  const std::string ext = lowercase_extension(path);
+  if (ext == ".exr") return Format::exr;
+  if (ext == ".png") return Format::png;
+  if (ext == ".tif" || ext == ".tiff") return Format::tiff;
+  if (ext == ".jpg" || ext == ".jpeg") return Format::jpeg;
+  return Format::unknown;
+}
+
+const char* format_name(ImageFormat f) {
+  switch (f) {
+    case Format::exr:
+      return "EXR";
+    case Format::png:
+      return "PNG";
+    case Format::tiff:
+      return "TIFF";
+    case Format::jpeg:
+      return "JPEG";
+    case Format::unknown:
+      break;
+  }
+  return "unknown";
+}
+
 bool is_supported_extension(const std::string& path) {
-  return format_of(path) != Format::unknown;
+  return image_format(path) != Format::unknown;
 }
 
 std::vector<int> supported_bit_depths(const std::string& path) {
-  switch (format_of(path)) {
+  switch (image_format(path)) {
     case Format::exr:
       return {16, 32};
     case Format::png:
@@ -246,7 +252,7 @@ std::vector<int> supported_bit_depths(const std::string& path) {
 }
 
 std::optional<PixelType> pixel_type_for_bits(const std::string& path, int bits) {
-  const Format f = format_of(path);
+  const Format f = image_format(path);
   if (f == Format::unknown) return std::nullopt;
   if (bits == 0) return default_pixel_type(path);
   const PixelType t = f == Format::exr ? (bits == 16 ? PixelType::half : PixelType::float32)
@@ -257,7 +263,7 @@ std::optional<PixelType> pixel_type_for_bits(const std::string& path, int bits) 
 }
 
 PixelType default_pixel_type(const std::string& path) {
-  switch (format_of(path)) {
+  switch (image_format(path)) {
     case Format::exr:
       return PixelType::half;
     case Format::png:
@@ -285,7 +291,7 @@ const char* to_string(PixelType type) {
 }
 
 void write_image(const std::string& path, const FloatImage& img, const WriteOptions& options) {
-  const Format format = format_of(path);
+  const Format format = image_format(path);
   if (format == Format::unknown) throw_unsupported(path);
   if (!type_allowed(format, options.type)) {
     throw Error("cannot write " + quoted(path) + ": " + format_name(format) + " cannot store " +
@@ -355,6 +361,19 @@ void write_image(const std::string& path, const FloatImage& img, const WriteOpti
                 " to it: " + ec.message());
   }
   tmp.release();
+}
+
+bool write_image(const std::string& path, const FloatImage& img, const WriteOptions& options,
+                 Diagnostics& diags, FileLoc loc) {
+  // The checks and OIIO calls below throw glint::Error with the whole message; this is the
+  // boundary where it becomes a located diagnostic.
+  try {
+    write_image(path, img, options);
+    return true;
+  } catch (const Error& e) {
+    diags.error(loc, e.what());
+    return false;
+  }
 }
 
 FloatImage read_image(const std::string& path) {

@@ -1370,6 +1370,7 @@ class Builder {
       if (!v) continue;
       if (e.key == "bit_depth") {
         depth_v = v;
+        out.bit_depth_loc = v->loc;
         continue;
       }
       auto s = string_value(*v, e.key);
@@ -1378,10 +1379,10 @@ class Builder {
         m_diags.error(v->loc, fmt::format("\"{}\" must not be empty", e.key));
         continue;
       }
-      if (e.key == "file") file = &e, out.path = *s;
-      if (e.key == "colorspace") colorspace = &e, out.colorspace = *s;
-      if (e.key == "display") display = &e, out.display = *s;
-      if (e.key == "view") view = &e, out.view = *s;
+      if (e.key == "file") file = &e, out.path = *s, out.file_loc = v->loc;
+      if (e.key == "colorspace") colorspace = &e, out.colorspace = *s, out.colorspace_loc = v->loc;
+      if (e.key == "display") display = &e, out.display = *s, out.display_loc = v->loc;
+      if (e.key == "view") view = &e, out.view = *s, out.view_loc = v->loc;
     }
     if (colorspace && (display || view)) {
       m_diags.error((display ? display : view)->loc,

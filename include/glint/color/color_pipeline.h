@@ -9,6 +9,10 @@
 #include <string>
 #include <vector>
 
+#include <optional>
+
+#include "glint/core/diagnostic.h"
+#include "glint/core/file_loc.h"
 #include "glint/core/image.h"
 
 namespace glint::color {
@@ -16,10 +20,15 @@ namespace glint::color {
 // What the output should be encoded as: either a colour space, or a display and view.
 // All empty: the config's default display and its default view. A display without a view
 // takes that display's default view; a view without a display takes the default display.
+// The locations are where each name was written (a scene's output block), so that an unknown
+// name is reported at the string itself; kNoLoc for names from the command line.
 struct OutputTransform {
   std::string colorspace;
   std::string display;
   std::string view;
+  FileLoc colorspace_loc = kNoLoc;
+  FileLoc display_loc = kNoLoc;
+  FileLoc view_loc = kNoLoc;
 };
 
 // Where the config came from, in the order open() picks them.
@@ -56,7 +65,11 @@ class ColorPipeline {
   };
 
   // Picks the config: config_path if not empty, else env_ocio (the value of $OCIO) if not
-  // empty, else the embedded config. Throws glint::Error naming the file and OCIO's reason.
+  // empty, else the embedded config. A config that cannot be used is an error (naming the file
+  // and OCIO's reason, no location) in `diags`, and gives nullopt.
+  static std::optional<ColorPipeline> open(const std::string& config_path,
+                                           const std::string& env_ocio, Diagnostics& diags);
+  // The same for tools and tests: throws glint::Error with the message.
   static ColorPipeline open(const std::string& config_path, const std::string& env_ocio);
   // The embedded glint config (see color_pipeline.cpp for its contents).
   static ColorPipeline embedded();
@@ -78,8 +91,11 @@ class ColorPipeline {
   // True when neither name exists and the scene_linear role was used instead.
   bool linear_source_from_role() const { return m_source_from_role; }
 
-  // Validates the names (an unknown one gives a glint::Error that lists the valid choices and
-  // the closest match) and builds a CPU processor from linear_source().
+  // Validates the names and builds a CPU processor from linear_source(). An unknown name is an
+  // error at its location in `output` (`unknown view "Standrd" in <config> for display "sRGB"`)
+  // with a hint that names the closest match and lists the valid choices; nullopt then.
+  std::optional<Processor> processor(const OutputTransform& output, Diagnostics& diags) const;
+  // The same for tools and tests: throws glint::Error with message and hint joined by "; ".
   Processor processor(const OutputTransform& output) const;
 
   // The config as .ocio text (e.g. to hand the embedded config to oiiotool).

@@ -10,11 +10,23 @@
 #include <utility>
 #include <vector>
 
+#include "glint/core/diagnostic.h"
+#include "glint/core/file_loc.h"
 #include "glint/core/image.h"
 
 namespace glint::io {
 
 enum class PixelType { uint8, uint16, half, float32 };
+
+enum class ImageFormat { png, exr, tiff, jpeg, unknown };
+
+// The extension of `path` with its dot, lower-cased (".png"); empty when it has none. The one
+// place glint lower-cases an extension.
+std::string lowercase_extension(const std::string& path);
+// The format a path's extension names: .png, .exr, .tif/.tiff, .jpg/.jpeg in any case.
+ImageFormat image_format(const std::string& path);
+// "PNG", "EXR", "TIFF", "JPEG", "unknown"
+const char* format_name(ImageFormat format);
 
 struct WriteOptions {
   PixelType type = PixelType::half;
@@ -41,9 +53,13 @@ const char* to_string(PixelType type);
 //   PNG, JPEG, TIFF: R, G, B (looked up by name), no alpha. PNG's writer would quantise
 //     premultiplied values and un-premultiply in integers; TIFF drops alpha too so that every
 //     8/16-bit format holds the same display-encoded RGB.
-// Valid types: EXR half/float32, PNG and TIFF uint8/uint16, JPEG uint8. Throws glint::Error
-// (naming the path) for an invalid combination, a malformed image, or a failed write; on
-// failure no file is created and an existing destination is untouched.
+// Valid types: EXR half/float32, PNG and TIFF uint8/uint16, JPEG uint8. An invalid
+// combination, a malformed image or a failed write is an error (naming the path) at `loc` in
+// `diags`, and returns false; on failure no file is created and an existing destination is
+// untouched.
+bool write_image(const std::string& path, const FloatImage& img, const WriteOptions& options,
+                 Diagnostics& diags, FileLoc loc = kNoLoc);
+// The same for tools and tests without Diagnostics: throws glint::Error with the message.
 void write_image(const std::string& path, const FloatImage& img, const WriteOptions& options);
 
 // Reads every channel as float (integer files scaled to 0..1). Throws glint::Error.

@@ -101,6 +101,8 @@ struct OutputSettings {
   std::string view;
   int bit_depth = 0;  // 0 = the format's default (8 for PNG/JPEG/TIFF, 16 (half) for EXR)
   FileLoc loc = kNoLoc;
+  FileLoc file_loc = kNoLoc, colorspace_loc = kNoLoc, display_loc = kNoLoc, view_loc = kNoLoc,
+          bit_depth_loc = kNoLoc;  // each field's value
 };
 
 struct Scene {

@@ -176,17 +176,19 @@ TEST(Cli, CheckReportsEveryFile) {
   EXPECT_NE(r.err.find("bad.glint:2:"), std::string::npos) << r.err;
 }
 
-TEST(Cli, CheckValidatesOutputColourNamesAtTheBlock) {
+// At the misspelled string, with the suggestion and the choices on the hint line.
+TEST(Cli, CheckValidatesOutputColourNamesAtTheString) {
   const fs::path d = scratch("outnames");
   write(d / "o.glint", std::string(kTiny) + "output { display \"sRGB\"  view \"Standrd\" }\n");
   const Outcome r = glint("check " + (d / "o.glint").string());
   EXPECT_EQ(r.code, 2);
   EXPECT_EQ(r.err, (d / "o.glint").string() +
-                       ":6:1: error: unknown view \"Standrd\" in embedded glint config for "
-                       "display \"sRGB\"; did you mean \"Standard\"? valid views: \"Standard\", "
-                       "\"ACES 1.0 - SDR Video\", \"Raw\"\n"
+                       ":6:31: error: unknown view \"Standrd\" in embedded glint config for "
+                       "display \"sRGB\"\n"
                        "    6 | output { display \"sRGB\"  view \"Standrd\" }\n"
-                       "      | ^~~~~~\n");
+                       "      |                               ^~~~~~~~~\n"
+                       "hint: did you mean \"Standard\"? valid views: \"Standard\", "
+                       "\"ACES 1.0 - SDR Video\", \"Raw\"\n");
   EXPECT_EQ(glint("render -q " + (d / "o.glint").string() + " -o " + (d / "x.png").string()).code,
             2);
   EXPECT_FALSE(fs::exists(d / "x.png"));

@@ -1,0 +1,81 @@
+// A job: one scene rendered (or checked) to its outputs, as a value in and a value out.
+// run_job loads, plans, colour-manages, renders and writes; it never throws and never prints:
+// every failure is a diagnostic in the result, and every output is attempted and reported.
+// The home of batch, sweep and shard work. Does not parse argv or pick exit codes (src/cli/).
+#pragma once
+
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "glint/batch/output_plan.h"
+#include "glint/core/diagnostic.h"
+#include "glint/core/source_manager.h"
+#include "glint/render/render.h"
+#include "glint/scene/build.h"
+
+namespace glint::batch {
+
+enum class JobMode {
+  render,  // load, plan, render, write
+  check,   // load and check the output block's colour names against the config
+};
+
+struct Job {
+  JobMode mode = JobMode::render;
+  std::string scene_path;                 // the scene file; with scene_text, its display name
+  std::optional<std::string> scene_text;  // parsed instead of reading scene_path
+  std::vector<scene::ParamOverride> overrides;  // --set NAME=VALUE
+  std::vector<std::string> outputs;  // -o as given; empty: the output block, else SCENE.png
+  ColorSettings color;
+  int bit_depth = 0;  // --bit-depth; 0: the output block's, else the format's default
+  bool debug_layers = false;
+  std::string debug_light;  // a light's name: its n.l, spot and attenuation layers too
+  // Tile-pass threads (0: all). The process-wide limit is still set by main; this goes to
+  // RenderOptions until the thread arena becomes an explicit input of render.
+  int threads = 0;
+  bool warnings_as_errors = false;  // --werror
+};
+
+enum class JobStatus {
+  ok,
+  scene_error,      // the scene or the request is wrong (exit 2)
+  runtime_failure,  // the machine failed it: I/O, memory, OCIO config (exit 1)
+};
+
+enum class OutputStatus { written, failed, not_attempted };
+
+struct OutputResult {
+  std::string path;
+  OutputStatus status = OutputStatus::not_attempted;
+};
+
+// What --verbose prints about the scene.
+struct SceneSummary {
+  int width = 0, height = 0, samples = 0;
+  size_t objects = 0, triangles = 0, lights = 0;
+};
+
+struct JobTimings {  // milliseconds
+  double load = 0, colour_setup = 0, render = 0, write = 0;
+};
+
+struct JobResult {
+  JobStatus status = JobStatus::ok;
+  Diagnostics diagnostics;
+  SourceManager sources;  // the text the diagnostics' locations point into
+  std::vector<OutputResult> outputs;  // every planned output, in -o order
+  bool rendered = false;
+  SceneSummary scene;
+  render::RenderStats stats;
+  JobTimings timings;
+};
+
+JobResult run_job(const Job& job);
+
+// `diags` with every warning turned into an error (message suffixed " [--werror]"), for
+// warnings_as_errors; other items unchanged and in order.
+Diagnostics warnings_as_errors(const Diagnostics& diags);
+
+}  // namespace glint::batch

@@ -1,0 +1,265 @@
+#include "glint/batch/job.h"
+
+#include <fmt/format.h>
+
+#include <chrono>
+#include <exception>
+#include <filesystem>
+#include <new>
+
+#include "glint/color/color_pipeline.h"
+#include "glint/core/error.h"
+#include "glint/core/version.h"
+#include "glint/io/image_writer.h"
+#include "glint/scene/load.h"
+
+namespace glint::batch {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double ms_between(Clock::time_point a, Clock::time_point b) {
+  return std::chrono::duration<double, std::milli>(b - a).count();
+}
+
+std::string params_text(const Scene& s) {
+  std::string out;
+  for (const auto& [name, value] : s.params) {
+    if (!out.empty()) out += ", ";
+    out += fmt::format("{}={}", name, value);
+  }
+  return out;
+}
+
+size_t warning_count(const Diagnostics& d) {
+  size_t n = 0;
+  for (const Diagnostic& item : d.items()) n += item.severity == Severity::warning;
+  return n;
+}
+
+SceneSummary summarize(const Scene& s) {
+  SceneSummary sum;
+  sum.width = s.image.width;
+  sum.height = s.image.height;
+  sum.samples = s.image.samples;
+  sum.objects = s.objects.size();
+  sum.lights = s.lights.size();
+  for (const Object& o : s.objects) sum.triangles += o.mesh->triangle_count();
+  return sum;
+}
+
+// The job's steps; each failure is a diagnostic and a status, nothing is thrown from here
+// except what run_job catches (bad_alloc, glint::Error from the renderer's limits).
+class Runner {
+ public:
+  Runner(const Job& job, JobResult& result) : m_job(job), m_result(result) {}
+
+  void run() {
+    const auto t0 = Clock::now();
+    std::optional<Scene> scene = load();
+    m_result.timings.load = ms_between(t0, Clock::now());
+    if (!scene) return;
+    m_result.scene = summarize(*scene);
+    if (m_job.mode == JobMode::check) {
+      check(*scene);
+      return;
+    }
+    render_and_write(*scene);
+  }
+
+ private:
+  Diagnostics& diags() { return m_result.diagnostics; }
+
+  void fail(JobStatus status) {
+    // A scene error outranks a runtime failure: it is what the user has to fix first.
+    if (m_result.status != JobStatus::scene_error) m_result.status = status;
+  }
+
+  std::optional<Scene> load() {
+    scene::LoadOptions options;
+    options.overrides = m_job.overrides;
+    Diagnostics loaded;
+    std::optional<Scene> scene =
+        m_job.scene_text ? scene::load_scene_text(m_job.scene_path, *m_job.scene_text, options,
+                                                  m_result.sources, loaded)
+                         : scene::load_scene(m_job.scene_path, options, m_result.sources, loaded);
+    diags().append(m_job.warnings_as_errors ? warnings_as_errors(loaded) : loaded);
+    if (diags().has_errors()) {
+      fail(JobStatus::scene_error);
+      return std::nullopt;
+    }
+    return scene;
+  }
+
+  std::optional<color::ColorPipeline> open_pipeline() {
+    std::optional<color::ColorPipeline> p =
+        color::ColorPipeline::open(m_job.color.ocio_config, m_job.color.env_ocio, diags());
+    if (!p) fail(JobStatus::runtime_failure);
+    return p;
+  }
+
+  // The output block's names are scene errors wherever they would apply, reported at each
+  // misspelled string.
+  bool check_scene_names(const Scene& scene, const color::ColorPipeline& pipeline) {
+    const OutputSettings& o = scene.output;
+    if (o.colorspace.empty() && o.display.empty() && o.view.empty()) return true;
+    const color::OutputTransform t{o.colorspace,     o.display,     o.view,
+                                   o.colorspace_loc, o.display_loc, o.view_loc};
+    if (pipeline.processor(t, diags())) return true;
+    fail(JobStatus::scene_error);
+    return false;
+  }
+
+  void check(const Scene& scene) {
+    const std::optional<color::ColorPipeline> pipeline = open_pipeline();
+    if (pipeline) check_scene_names(scene, *pipeline);
+  }
+
+  std::optional<render::RenderOptions> render_options(const Scene& scene) {
+    render::RenderOptions options;
+    options.threads = m_job.threads;
+    options.debug_layers = m_job.debug_layers || !m_job.debug_light.empty();
+    if (m_job.debug_light.empty()) return options;
+    std::vector<std::string> names;
+    for (size_t i = 0; i < scene.lights.size(); ++i) {
+      if (scene.lights[i].name == m_job.debug_light) options.debug_light = int(i);
+      names.push_back(scene.lights[i].name);
+    }
+    if (options.debug_light >= 0) return options;
+    const std::string close = closest_match(m_job.debug_light, names);
+    diags().error(
+        kNoLoc, fmt::format("--debug-light: the scene has no light named \"{}\"", m_job.debug_light),
+        close.empty() ? std::string() : fmt::format("did you mean \"{}\"?", close));
+    fail(JobStatus::scene_error);
+    return std::nullopt;
+  }
+
+  void render_and_write(const Scene& scene) {
+    const auto t_setup0 = Clock::now();
+    const std::optional<render::RenderOptions> options = render_options(scene);
+    if (!options) return;
+
+    // Where the images go, decided (and validated) before any rendering work.
+    std::vector<RequestedOutput> requested;
+    for (const std::string& o : m_job.outputs) {
+      std::error_code ec;
+      requested.push_back({o, (!o.empty() && o.back() == '/') || fs::is_directory(o, ec)});
+    }
+    std::vector<OutputPlan> plans = plan_outputs(m_job.scene_path, scene.output, requested,
+                                                 m_job.bit_depth, m_job.color, diags());
+    if (diags().has_errors()) {
+      fail(JobStatus::scene_error);
+      return;
+    }
+    const std::optional<color::ColorPipeline> pipeline = open_pipeline();
+    if (!pipeline) return;
+    const bool cli_names = !m_job.color.display.empty() || !m_job.color.colorspace.empty();
+    if (!cli_names && !check_scene_names(scene, *pipeline)) return;
+    std::vector<std::optional<color::ColorPipeline::Processor>> processors(plans.size());
+    for (size_t i = 0; i < plans.size(); ++i) {
+      if (plans[i].linear) continue;
+      processors[i] = pipeline->processor(plans[i].transform, diags());
+      if (!processors[i]) fail(JobStatus::scene_error);
+    }
+    if (m_result.status == JobStatus::scene_error) return;
+
+    // A missing directory fails its output before the render, not after it has taken minutes;
+    // the other outputs go on.
+    size_t writable = 0;
+    for (const OutputPlan& plan : plans) {
+      m_result.outputs.push_back({plan.path, OutputStatus::not_attempted});
+      const fs::path dir = fs::path(plan.path).parent_path();
+      std::error_code ec;
+      if (!dir.empty() && !fs::is_directory(dir, ec)) {
+        diags().error(plan.loc, fmt::format("cannot write \"{}\": no directory \"{}\"", plan.path,
+                                            dir.string()));
+        m_result.outputs.back().status = OutputStatus::failed;
+        fail(JobStatus::runtime_failure);
+      } else {
+        ++writable;
+      }
+    }
+    m_result.timings.colour_setup = ms_between(t_setup0, Clock::now());
+    if (writable == 0) return;
+
+    const auto t_render0 = Clock::now();
+    render::RenderResult rendered = render::render(scene, *options);
+    m_result.timings.render = ms_between(t_render0, Clock::now());
+    m_result.rendered = true;
+    m_result.stats = rendered.stats;
+    // Writing needs only the image: give the visibility and setup buffers back first.
+    rendered.visible.reset();
+
+    const auto t_write0 = Clock::now();
+    for (size_t i = 0; i < plans.size(); ++i) {
+      OutputResult& out = m_result.outputs[i];
+      if (out.status == OutputStatus::failed) continue;
+      const OutputPlan& plan = plans[i];
+      io::WriteOptions w;
+      w.type = plan.type;
+      w.metadata = {{"glint:version", kVersion},
+                    {"glint:scene", m_job.scene_path},
+                    {"glint:params", params_text(scene)},
+                    {"glint:ocio_config", pipeline->describe()}};
+      bool ok = false;
+      if (plan.linear) {
+        w.metadata.push_back({"glint:colorspace", pipeline->linear_source()});
+        ok = io::write_image(plan.path, rendered.image, w, diags(), plan.loc);
+      } else {
+        FloatImage img = rendered.image;
+        processors[i]->apply(img);  // R, G, B only: alpha and debug layers stay as rendered
+        w.metadata.push_back({"glint:output_transform", processors[i]->label()});
+        ok = io::write_image(plan.path, img, w, diags(), plan.loc);
+      }
+      out.status = ok ? OutputStatus::written : OutputStatus::failed;
+      if (!ok) fail(JobStatus::runtime_failure);
+    }
+    m_result.timings.write = ms_between(t_write0, Clock::now());
+  }
+
+  const Job& m_job;
+  JobResult& m_result;
+};
+
+}  // namespace
+
+Diagnostics warnings_as_errors(const Diagnostics& diags) {
+  if (warning_count(diags) == 0) return diags;
+  Diagnostics out;
+  for (const Diagnostic& d : diags.items()) {
+    switch (d.severity) {
+      case Severity::error:
+        out.error(d.loc, d.message, d.hint);
+        break;
+      case Severity::warning:
+        out.error(d.loc, d.message + " [--werror]", d.hint);
+        break;
+      case Severity::note:
+        out.note(d.loc, d.message);
+        break;
+    }
+  }
+  return out;
+}
+
+JobResult run_job(const Job& job) {
+  JobResult result;
+  try {
+    Runner(job, result).run();
+  } catch (const std::bad_alloc&) {
+    result.diagnostics.error(
+        kNoLoc, "out of memory: the scene needs more memory than this machine has",
+        "lower the image size, the samples per pixel or the tessellation");
+    result.status = JobStatus::runtime_failure;
+  } catch (const std::exception& e) {  // glint::Error: limits only the renderer knows
+    result.diagnostics.error(kNoLoc, e.what());
+    result.status = JobStatus::runtime_failure;
+  }
+  // An output whose write was never reached (the job failed on the way) stays not_attempted.
+  return result;
+}
+
+}  // namespace glint::batch

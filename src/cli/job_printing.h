@@ -1,0 +1,29 @@
+// Shared by the subcommands: turns --set flags into overrides, prints a job's diagnostics, and
+// maps job statuses to exit codes.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "glint/batch/job.h"
+#include "glint/scene/build.h"
+
+namespace glint::cli {
+
+// Splits NAME=VALUE; returns false (and prints why) when a flag has no '=' or no name.
+bool parse_sets(const std::vector<std::string>& sets, std::vector<scene::ParamOverride>& out);
+
+// The value of $OCIO, or empty.
+std::string env_ocio();
+
+// Prints every diagnostic of `result` to stderr, like a compiler; one without a file is
+// prefixed "glint: ".
+void print_diagnostics(const batch::JobResult& result);
+
+// 0 ok, 1 runtime or I/O failure, 2 scene or usage error.
+int exit_code(batch::JobStatus status);
+
+// The exit code of several jobs: 2 if any had a scene error, else 1 if any failed, else 0.
+int combined_exit_code(const std::vector<batch::JobStatus>& statuses);
+
+}  // namespace glint::cli
