@@ -131,7 +131,8 @@ class Runner {
     if (options.debug_light >= 0) return options;
     const std::string close = closest_match(m_job.debug_light, names);
     diags().error(
-        kNoLoc, fmt::format("--debug-light: the scene has no light named \"{}\"", m_job.debug_light),
+        kNoLoc,
+        fmt::format("--debug-light: the scene has no light named \"{}\"", m_job.debug_light),
         close.empty() ? std::string() : fmt::format("did you mean \"{}\"?", close));
     fail(JobStatus::scene_error);
     return std::nullopt;
@@ -250,9 +251,9 @@ JobResult run_job(const Job& job) {
   try {
     Runner(job, result).run();
   } catch (const std::bad_alloc&) {
-    result.diagnostics.error(
-        kNoLoc, "out of memory: the scene needs more memory than this machine has",
-        "lower the image size, the samples per pixel or the tessellation");
+    result.diagnostics.error(kNoLoc,
+                             "out of memory: the scene needs more memory than this machine has",
+                             "lower the image size, the samples per pixel or the tessellation");
     result.status = JobStatus::runtime_failure;
   } catch (const std::exception& e) {  // glint::Error: limits only the renderer knows
     result.diagnostics.error(kNoLoc, e.what());

@@ -10,9 +10,8 @@ namespace glint::batch {
 namespace fs = std::filesystem;
 
 std::vector<OutputPlan> plan_outputs(const std::string& scene_path, const OutputSettings& scene,
-                                     const std::vector<RequestedOutput>& requested,
-                                     int bit_depth, const ColorSettings& color,
-                                     Diagnostics& diags) {
+                                     const std::vector<RequestedOutput>& requested, int bit_depth,
+                                     const ColorSettings& color, Diagnostics& diags) {
   // The names: -o as given, a directory gets the default name, no -o the output block.
   const std::string default_name = scene.path.empty()
                                        ? fs::path(scene_path).stem().string() + ".png"
@@ -68,9 +67,9 @@ std::vector<OutputPlan> plan_outputs(const std::string& scene_path, const Output
     if (plan.format == io::ImageFormat::exr && !cli_display) {
       // EXR stays scene-linear unless a colour space (or, on the command line, a display
       // and view) is asked for explicitly.
-      plan.transform = cli_colorspace ? color::OutputTransform{color.colorspace, "", ""}
-                                      : color::OutputTransform{scene.colorspace, "", "",
-                                                               scene.colorspace_loc};
+      plan.transform = cli_colorspace
+                           ? color::OutputTransform{color.colorspace, "", ""}
+                           : color::OutputTransform{scene.colorspace, "", "", scene.colorspace_loc};
     }
     plan.linear = plan.format == io::ImageFormat::exr && plan.transform.colorspace.empty() &&
                   plan.transform.display.empty();

@@ -27,8 +27,8 @@ void print_verbose(const std::string& scene_path, const batch::JobResult& r) {
   std::printf(
       "frame buffers: geometry %.1f MiB, setup %.1f MiB, visibility %.1f MiB, "
       "shading %.1f MiB, image %.1f MiB\n",
-      mib(st.geometry_bytes), mib(st.setup_bytes), mib(st.visibility_bytes),
-      mib(st.shading_bytes), mib(st.image_bytes));
+      mib(st.geometry_bytes), mib(st.setup_bytes), mib(st.visibility_bytes), mib(st.shading_bytes),
+      mib(st.image_bytes));
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
   std::printf("peak memory: %.1f MiB (whole process, image writing included)\n",

@@ -46,8 +46,8 @@ struct NameError : Error {
 };
 
 [[noreturn]] void throw_unknown(const std::string& what, const std::string& name,
-                                const std::vector<std::string>& choices,
-                                const std::string& config, FileLoc loc = kNoLoc) {
+                                const std::vector<std::string>& choices, const std::string& config,
+                                FileLoc loc = kNoLoc) {
   const std::string msg = "unknown " + what + " \"" + name + "\" in " + config;
   const std::string key = lower(name);
   const std::string* best = nullptr;
@@ -313,10 +313,9 @@ ColorPipeline::Processor ColorPipeline::processor(const OutputTransform& output)
   try {
     if (!output.colorspace.empty()) {
       if (!output.display.empty() || !output.view.empty()) {
-        throw NameError("an output colour space (\"" + output.colorspace +
-                            "\") excludes a display/view",
-                        "give one or the other",
-                        output.display.empty() ? output.view_loc : output.display_loc);
+        throw NameError(
+            "an output colour space (\"" + output.colorspace + "\") excludes a display/view",
+            "give one or the other", output.display.empty() ? output.view_loc : output.display_loc);
       }
       auto cs = cfg->getColorSpace(output.colorspace.c_str());  // also finds aliases
       if (!cs) {
@@ -374,8 +373,7 @@ std::optional<ColorPipeline::Processor> ColorPipeline::processor(const OutputTra
 }
 
 std::optional<ColorPipeline> ColorPipeline::open(const std::string& config_path,
-                                                 const std::string& env_ocio,
-                                                 Diagnostics& diags) {
+                                                 const std::string& env_ocio, Diagnostics& diags) {
   try {
     return open(config_path, env_ocio);
   } catch (const Error& e) {

@@ -24,8 +24,8 @@ enum class JobMode {
 
 struct Job {
   JobMode mode = JobMode::render;
-  std::string scene_path;                 // the scene file; with scene_text, its display name
-  std::optional<std::string> scene_text;  // parsed instead of reading scene_path
+  std::string scene_path;                       // the scene file; with scene_text, its display name
+  std::optional<std::string> scene_text;        // parsed instead of reading scene_path
   std::vector<scene::ParamOverride> overrides;  // --set NAME=VALUE
   std::vector<std::string> outputs;  // -o as given; empty: the output block, else SCENE.png
   ColorSettings color;
@@ -64,7 +64,7 @@ struct JobTimings {  // milliseconds
 struct JobResult {
   JobStatus status = JobStatus::ok;
   Diagnostics diagnostics;
-  SourceManager sources;  // the text the diagnostics' locations point into
+  SourceManager sources;              // the text the diagnostics' locations point into
   std::vector<OutputResult> outputs;  // every planned output, in -o order
   bool rendered = false;
   SceneSummary scene;

@@ -56,8 +56,7 @@ struct OutputPlan {
 // Every error goes to `diags` (no location for command-line input); the plans of the valid
 // outputs are returned either way, in -o order.
 std::vector<OutputPlan> plan_outputs(const std::string& scene_path, const OutputSettings& scene,
-                                     const std::vector<RequestedOutput>& requested,
-                                     int bit_depth, const ColorSettings& color,
-                                     Diagnostics& diags);
+                                     const std::vector<RequestedOutput>& requested, int bit_depth,
+                                     const ColorSettings& color, Diagnostics& diags);
 
 }  // namespace glint::batch

@@ -226,6 +226,32 @@ TEST(Cli, UnknownFormatAndBadDepthAreUsageErrors) {
   EXPECT_FALSE(fs::exists(d / "x.png"));
 }
 
+// A failed -o does not abandon the others: each is attempted, the failure reported, exit 1.
+TEST(Cli, EveryOutputIsAttemptedAndReported) {
+  const fs::path d = scratch("every");
+  write(d / "tiny.glint", kTiny);
+  const std::string bad = (d / "no" / "a.png").string();
+  const Outcome r = glint("render " + (d / "tiny.glint").string() + " -o " + bad + " -o " +
+                          (d / "b.png").string());
+  EXPECT_EQ(r.code, 1);
+  EXPECT_EQ(r.err, "glint: error: cannot write \"" + bad + "\": no directory \"" +
+                       (d / "no").string() + "\"\n");
+  EXPECT_EQ(r.out, "wrote " + (d / "b.png").string() + "\n");
+  EXPECT_TRUE(fs::exists(d / "b.png"));
+}
+
+TEST(Cli, WerrorIsAcceptedByRenderAndCheck) {
+  const fs::path d = scratch("werror");
+  write(d / "tiny.glint", kTiny);
+  EXPECT_EQ(glint("check --werror " + (d / "tiny.glint").string()).code, 0);
+  EXPECT_EQ(
+      glint("render --werror -q " + (d / "tiny.glint").string() + " -o " + (d / "x.png").string())
+          .code,
+      0);
+  EXPECT_NE(glint("render --help").out.find("--werror"), std::string::npos);
+  EXPECT_NE(glint("check --help").out.find("--werror"), std::string::npos);
+}
+
 TEST(Cli, DebugLayersInExr) {
   const fs::path d = scratch("debug");
   write(d / "tiny.glint", kTiny);

@@ -285,3 +285,52 @@ TEST_F(ColorCgConfig, MatchesTheEmbeddedConfig) {
   expect_rgb(apply(cg.processor({"", "sRGB - Display", "Un-tone-mapped"}), 0.18f, 0.18f, 0.18f),
              0.461356f, 0.461356f, 0.461356f);
 }
+
+// The Diagnostics entry point: each unknown name at its own location, the suggestion and the
+// choices on the hint line.
+TEST(ColorEmbedded, UnknownNamesAreLocatedDiagnostics) {
+  const ColorPipeline p = ColorPipeline::embedded();
+  OutputTransform t;
+  t.display = "sRGB", t.display_loc = {0, 4, 10, 6};
+  t.view = "Standart", t.view_loc = {0, 4, 25, 10};
+  glint::Diagnostics diags;
+  EXPECT_FALSE(p.processor(t, diags));
+  ASSERT_EQ(diags.items().size(), 1u);
+  const glint::Diagnostic& d = diags.items()[0];
+  EXPECT_EQ(d.message, "unknown view \"Standart\" in embedded glint config for display \"sRGB\"");
+  EXPECT_EQ(d.hint,
+            "did you mean \"Standard\"? valid views: \"Standard\", \"ACES 1.0 - SDR Video\", "
+            "\"Raw\"");
+  EXPECT_EQ(d.loc.column, 25u);
+
+  t.display = "sRBG";
+  EXPECT_FALSE(p.processor(t, diags));
+  ASSERT_EQ(diags.items().size(), 2u);
+  EXPECT_EQ(diags.items()[1].message, "unknown display \"sRBG\" in embedded glint config");
+  EXPECT_EQ(diags.items()[1].hint, "did you mean \"sRGB\"? valid displays: \"sRGB\"");
+  EXPECT_EQ(diags.items()[1].loc.column, 10u);
+
+  OutputTransform cs;
+  cs.colorspace = "zzzzzzzzzzzz", cs.colorspace_loc = {0, 2, 3, 14};
+  EXPECT_FALSE(p.processor(cs, diags));
+  ASSERT_EQ(diags.items().size(), 3u);
+  EXPECT_EQ(diags.items()[2].hint.rfind("valid colour spaces: \"Linear Rec.709 (sRGB)\"", 0), 0u)
+      << diags.items()[2].hint;
+  EXPECT_EQ(diags.items()[2].loc.column, 3u);
+
+  const auto ok = p.processor({"", "srgb", "standard"}, diags);
+  ASSERT_TRUE(ok);
+  EXPECT_EQ(ok->label(), "sRGB / Standard");
+  EXPECT_EQ(diags.items().size(), 3u);
+}
+
+TEST(ColorConfigFile, OpenReportsIntoDiagnostics) {
+  glint::Diagnostics diags;
+  EXPECT_FALSE(ColorPipeline::open("/nonexistent/x.ocio", "", diags));
+  ASSERT_EQ(diags.items().size(), 1u);
+  EXPECT_EQ(diags.items()[0].message,
+            "cannot load OCIO config \"/nonexistent/x.ocio\": no such file");
+  EXPECT_FALSE(diags.items()[0].loc.valid());
+  EXPECT_TRUE(ColorPipeline::open("", "", diags));
+  EXPECT_EQ(diags.items().size(), 1u);
+}

@@ -437,3 +437,35 @@ TEST_F(IoTest, ConcurrentWritesToOneDestination) {
   for (float v : back.pixels) EXPECT_EQ(v, back.pixels[0]);
   EXPECT_EQ(entries(), (std::vector<std::string>{"race.png"}));
 }
+
+TEST(IoExtensions, OneLowerCasingAndFormatLookup) {
+  EXPECT_EQ(lowercase_extension("dir.X/a.PnG"), ".png");
+  EXPECT_EQ(lowercase_extension("a.tar.GZ"), ".gz");
+  EXPECT_EQ(lowercase_extension("noext"), "");
+  EXPECT_EQ(image_format("a.EXR"), ImageFormat::exr);
+  EXPECT_EQ(image_format("a.png"), ImageFormat::png);
+  EXPECT_EQ(image_format("a.Tif"), ImageFormat::tiff);
+  EXPECT_EQ(image_format("a.tiff"), ImageFormat::tiff);
+  EXPECT_EQ(image_format("a.jpg"), ImageFormat::jpeg);
+  EXPECT_EQ(image_format("a.JPEG"), ImageFormat::jpeg);
+  EXPECT_EQ(image_format("a.bmp"), ImageFormat::unknown);
+  EXPECT_EQ(image_format("png"), ImageFormat::unknown);
+  EXPECT_STREQ(format_name(ImageFormat::tiff), "TIFF");
+  EXPECT_STREQ(format_name(ImageFormat::unknown), "unknown");
+}
+
+// The Diagnostics entry point: the same message, at the location given, and false.
+TEST_F(IoTest, WriteErrorsAreDiagnosticsAtTheirLocation) {
+  glint::Diagnostics diags;
+  const glint::FileLoc loc{0, 3, 7, 5};
+  EXPECT_FALSE(write_image(path("x.jpg"), rgb_row({0.5f}), {PixelType::uint16, {}}, diags, loc));
+  ASSERT_EQ(diags.items().size(), 1u);
+  EXPECT_EQ(diags.items()[0].message,
+            "cannot write \"" + path("x.jpg") + "\": JPEG cannot store uint16 pixels (use uint8)");
+  EXPECT_EQ(diags.items()[0].loc.line, 3u);
+  EXPECT_EQ(diags.items()[0].loc.column, 7u);
+  EXPECT_TRUE(entries().empty());
+  EXPECT_TRUE(write_image(path("x.png"), rgb_row({0.5f}), {PixelType::uint8, {}}, diags));
+  EXPECT_EQ(diags.items().size(), 1u);
+  EXPECT_EQ(entries(), (std::vector<std::string>{"x.png"}));
+}
