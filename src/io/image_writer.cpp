@@ -1,5 +1,6 @@
-// The one file that talks to OpenImageIO: OIIO's bool + geterror() become diagnostics (or, for
-// the throwing entry points, glint::Error) here.
+// The one file that talks to OpenImageIO: OIIO's bool + geterror() become a reason string, and
+// a reason a diagnostic, here (the throwing write_image, read_image and read_image_info give
+// glint::Error for tools and tests).
 #include "glint/io/image_writer.h"
 
 #include <OpenImageIO/imageio.h>
@@ -34,10 +35,8 @@ std::string quoted(const std::string& s) {
   return "\"" + s + "\"";
 }
 
-[[noreturn]] void throw_unsupported(const std::string& path) {
-  throw Error("cannot write " + quoted(path) +
-              ": unsupported extension (use .png, .exr, .tif, .tiff, .jpg or .jpeg)");
-}
+constexpr const char* kUnsupported =
+    "unsupported extension (use .png, .exr, .tif, .tiff, .jpg or .jpeg)";
 
 bool type_allowed(Format f, PixelType t) {
   switch (f) {
@@ -108,33 +107,34 @@ std::vector<T> pack_rgb(const FloatImage& img, const int index[3]) {
   return out;
 }
 
-void validate(const std::string& path, const FloatImage& img) {
-  const std::string what = "cannot write " + quoted(path) + ": ";
+// Why `img` cannot be written, or empty.
+std::string invalid_reason(const FloatImage& img) {
   if (img.width <= 0 || img.height <= 0 || img.channels() <= 0) {
-    throw Error(what + "empty image (" + std::to_string(img.width) + "x" +
-                std::to_string(img.height) + ", " + std::to_string(img.channels()) + " channels)");
+    return "empty image (" + std::to_string(img.width) + "x" + std::to_string(img.height) + ", " +
+           std::to_string(img.channels()) + " channels)";
   }
   const size_t expected = size_t(img.width) * size_t(img.height) * size_t(img.channels());
   if (img.pixels.size() != expected) {
-    throw Error(what + "the image has " + std::to_string(img.pixels.size()) + " samples, " +
-                std::to_string(expected) + " expected");
+    return "the image has " + std::to_string(img.pixels.size()) + " samples, " +
+           std::to_string(expected) + " expected";
   }
   std::set<std::string> seen;
   for (const std::string& name : img.channel_names) {
-    if (name.empty()) throw Error(what + "a channel has no name");
-    if (!seen.insert(name).second) throw Error(what + "duplicate channel " + quoted(name));
+    if (name.empty()) return "a channel has no name";
+    if (!seen.insert(name).second) return "duplicate channel " + quoted(name);
   }
+  return {};
 }
 
 // Creates (O_EXCL) a free temporary file next to `path`, keeping its extension so that OIIO
-// picks the same format: "dir/.name.tmp-<pid>-<n>.ext".
-std::string reserve_temp(const std::string& path) {
+// picks the same format: "dir/.name.tmp-<pid>-<n>.ext". Returns why not, or empty.
+std::string reserve_temp(const std::string& path, std::string& tmp_path) {
   const fs::path p(path);
   const fs::path dir = p.parent_path().empty() ? fs::path(".") : p.parent_path();
   std::error_code ec;
   if (!fs::is_directory(dir, ec)) {
-    throw Error("cannot write " + quoted(path) + ": directory " + quoted(dir.string()) +
-                (fs::exists(dir, ec) ? " is not a directory" : " does not exist"));
+    return "directory " + quoted(dir.string()) +
+           (fs::exists(dir, ec) ? " is not a directory" : " does not exist");
   }
   std::string prefix = ".";  // appended, not `"." + s`: GCC 12 warns falsely on that
   prefix += p.stem().string();
@@ -144,16 +144,15 @@ std::string reserve_temp(const std::string& path) {
     const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
     if (fd >= 0) {
       ::close(fd);
-      return tmp;
+      tmp_path = tmp;
+      return {};
     }
     if (errno != EEXIST) {
-      const std::string reason = std::generic_category().message(errno);
-      throw Error("cannot write " + quoted(path) + ": cannot create a temporary file in " +
-                  quoted(dir.string()) + ": " + reason);
+      return "cannot create a temporary file in " + quoted(dir.string()) + ": " +
+             std::generic_category().message(errno);
     }
   }
-  throw Error("cannot write " + quoted(path) + ": no free temporary file name in " +
-              quoted(dir.string()));
+  return "no free temporary file name in " + quoted(dir.string());
 }
 
 // Removes the temporary file unless released.
@@ -273,7 +272,7 @@ PixelType default_pixel_type(const std::string& path) {
     case Format::unknown:
       break;
   }
-  throw_unsupported(path);
+  throw Error("cannot write " + quoted(path) + ": " + kUnsupported);
 }
 
 const char* to_string(PixelType type) {
@@ -290,14 +289,18 @@ const char* to_string(PixelType type) {
   return "?";
 }
 
-void write_image(const std::string& path, const FloatImage& img, const WriteOptions& options) {
+namespace {
+
+// Writes the file; returns why it could not ("cannot write PATH: " follows), or empty.
+std::string write_file(const std::string& path, const FloatImage& img,
+                       const WriteOptions& options) {
   const Format format = image_format(path);
-  if (format == Format::unknown) throw_unsupported(path);
+  if (format == Format::unknown) return kUnsupported;
   if (!type_allowed(format, options.type)) {
-    throw Error("cannot write " + quoted(path) + ": " + format_name(format) + " cannot store " +
-                to_string(options.type) + " pixels (use " + allowed_types(format) + ")");
+    return std::string(format_name(format)) + " cannot store " + to_string(options.type) +
+           " pixels (use " + allowed_types(format) + ")";
   }
-  validate(path, img);
+  if (std::string reason = invalid_reason(img); !reason.empty()) return reason;
 
   OIIO::ImageSpec spec;
   std::vector<float> float_data;  // EXR: the image as is
@@ -319,8 +322,8 @@ void write_image(const std::string& path, const FloatImage& img, const WriteOpti
     for (int k = 0; k < 3; ++k) {
       const auto it = std::find(img.channel_names.begin(), img.channel_names.end(), names[k]);
       if (it == img.channel_names.end()) {
-        throw Error("cannot write " + quoted(path) + ": " + format_name(format) +
-                    " output needs channels R, G and B; the image has no " + quoted(names[k]));
+        return std::string(format_name(format)) +
+               " output needs channels R, G and B; the image has no " + quoted(names[k]);
       }
       index[k] = int(it - img.channel_names.begin());
     }
@@ -338,42 +341,40 @@ void write_image(const std::string& path, const FloatImage& img, const WriteOpti
   }
   spec.attribute("Software", std::string("glint ") + kVersion);
   for (const auto& [key, value] : options.metadata) {
-    if (key.empty()) throw Error("cannot write " + quoted(path) + ": metadata with an empty name");
+    if (key.empty()) return "metadata with an empty name";
     spec.attribute(key, value);
   }
 
-  TempFile tmp(reserve_temp(path));
+  std::string tmp_path;
+  if (std::string reason = reserve_temp(path, tmp_path); !reason.empty()) return reason;
+  TempFile tmp(tmp_path);
   auto out = OIIO::ImageOutput::create(tmp.path());
-  if (!out) throw Error("cannot write " + quoted(path) + ": " + oiio_error(out.get()));
-  if (!out->open(tmp.path(), spec)) {
-    throw Error("cannot write " + quoted(path) + ": " + oiio_error(out.get()));
-  }
+  if (!out) return oiio_error(out.get());
+  if (!out->open(tmp.path(), spec)) return oiio_error(out.get());
   const bool wrote = out->write_image(data_type, data);
   const bool closed = out->close();
-  if (!wrote || !closed) {
-    throw Error("cannot write " + quoted(path) + ": " + oiio_error(out.get()));
-  }
+  if (!wrote || !closed) return oiio_error(out.get());
   out.reset();
   std::error_code ec;
   fs::rename(tmp.path(), path, ec);
-  if (ec) {
-    throw Error("cannot write " + quoted(path) + ": cannot rename " + quoted(tmp.path()) +
-                " to it: " + ec.message());
-  }
+  if (ec) return "cannot rename " + quoted(tmp.path()) + " to it: " + ec.message();
   tmp.release();
+  return {};
 }
+
+}  // namespace
 
 bool write_image(const std::string& path, const FloatImage& img, const WriteOptions& options,
                  Diagnostics& diags, FileLoc loc) {
-  // The checks and OIIO calls below throw glint::Error with the whole message; this is the
-  // boundary where it becomes a located diagnostic.
-  try {
-    write_image(path, img, options);
-    return true;
-  } catch (const Error& e) {
-    diags.error(loc, e.what());
-    return false;
-  }
+  const std::string reason = write_file(path, img, options);
+  if (reason.empty()) return true;
+  diags.error(loc, "cannot write " + quoted(path) + ": " + reason);
+  return false;
+}
+
+void write_image(const std::string& path, const FloatImage& img, const WriteOptions& options) {
+  Diagnostics diags;
+  if (!write_image(path, img, options, diags)) throw Error(diags.items().front().message);
 }
 
 FloatImage read_image(const std::string& path) {
