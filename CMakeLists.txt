@@ -23,6 +23,10 @@ pkg_check_modules(OCIO REQUIRED IMPORTED_TARGET OpenColorIO)
 find_package(TBB REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
+# SHA-256 of a batch job's inputs (the up-to-date check): OpenSSL's is in every Debian
+# (libssl-dev); the JSON report with nlohmann-json3-dev.
+find_package(OpenSSL REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
 
 add_library(glint_warnings INTERFACE)
 target_compile_options(glint_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow
@@ -63,7 +67,8 @@ glint_module(shade DEPS glint_scene)
 glint_module(render DEPS glint_raster glint_shade glint_scene TBB::tbb)
 glint_module(color DEPS glint_core PkgConfig::OCIO)
 glint_module(io DEPS glint_core PkgConfig::OIIO)
-glint_module(batch DEPS glint_scene glint_render glint_color glint_io)
+glint_module(batch DEPS glint_scene glint_render glint_color glint_io OpenSSL::Crypto
+             nlohmann_json::nlohmann_json)
 
 add_library(glint_lib INTERFACE)
 target_link_libraries(glint_lib INTERFACE glint_core glint_parse glint_geom glint_scene

@@ -8,8 +8,12 @@ packages=(
   libglm-dev libtinygltf-dev libopenimageio-dev openimageio-tools
   libopencolorio-dev opencolorio-tools libtbb-dev libcli11-dev libfmt-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  # batch: SHA-256 of a job's inputs for the up-to-date check (OpenSSL), the JSON report
+  libssl-dev nlohmann-json3-dev
+  # the shard test runs a batch as 3 GNU parallel processes
+  parallel
   # glref, the independent OpenGL reference renderer the conformance tests compare against
-  libosmesa6-dev nlohmann-json3-dev
+  libosmesa6-dev
   # fonts for labelled contact sheets
   fonts-dejavu-core
 )

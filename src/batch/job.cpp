@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <new>
 
+#include "glint/batch/input_hash.h"
 #include "glint/color/color_pipeline.h"
 #include "glint/core/error.h"
 #include "glint/core/version.h"
@@ -63,6 +64,9 @@ class Runner {
     m_result.timings.load = ms_between(t0, Clock::now());
     if (!scene) return;
     m_result.scene = summarize(*scene);
+    m_result.params = scene->params;
+    m_result.inputs = scene_inputs(m_result.sources, *scene);
+    if (m_job.mode == JobMode::deps) return;
     if (m_job.mode == JobMode::check) {
       check(*scene);
       return;
@@ -167,20 +171,31 @@ class Runner {
     }
     if (m_result.status == JobStatus::scene_error) return;
 
+    m_result.input_hash =
+        input_hash(m_result.sources, scene, settings_text(plans, processors, *pipeline));
+    for (const OutputPlan& plan : plans) m_result.outputs.push_back({plan.path});
+    if (m_job.skip_up_to_date && all_up_to_date()) {
+      for (OutputResult& out : m_result.outputs) out.status = OutputStatus::up_to_date;
+      m_result.up_to_date = true;
+      m_result.timings.colour_setup = ms_between(t_setup0, Clock::now());
+      return;
+    }
+
     // A missing directory fails its output before the render, not after it has taken minutes;
     // the other outputs go on.
     size_t writable = 0;
     for (const OutputPlan& plan : plans) {
-      m_result.outputs.push_back({plan.path, OutputStatus::not_attempted});
       const fs::path dir = fs::path(plan.path).parent_path();
       std::error_code ec;
+      if (m_job.create_directories && !dir.empty()) fs::create_directories(dir, ec);
       if (!dir.empty() && !fs::is_directory(dir, ec)) {
         diags().error(plan.loc, fmt::format("cannot write \"{}\": no directory \"{}\"", plan.path,
                                             dir.string()));
-        m_result.outputs.back().status = OutputStatus::failed;
+        m_result.outputs[size_t(&plan - plans.data())].status = OutputStatus::failed;
         fail(JobStatus::runtime_failure);
       } else {
         ++writable;
+        io::remove_stale_temp_files(dir.string());
       }
     }
     m_result.timings.colour_setup = ms_between(t_setup0, Clock::now());
@@ -204,6 +219,7 @@ class Runner {
       w.metadata = {{"glint:version", kVersion},
                     {"glint:scene", m_job.scene_path},
                     {"glint:params", params_text(scene)},
+                    {"glint:input_hash", m_result.input_hash},
                     {"glint:ocio_config", pipeline->describe()}};
       bool ok = false;
       if (plan.linear) {
@@ -219,6 +235,47 @@ class Runner {
       if (!ok) fail(JobStatus::runtime_failure);
     }
     m_result.timings.write = ms_between(t_write0, Clock::now());
+  }
+
+  // What besides the scene changes an output's pixels, for the input hash.
+  static std::string settings_text(
+      const std::vector<OutputPlan>& plans,
+      const std::vector<std::optional<color::ColorPipeline::Processor>>& processors) {
+    std::string out;
+    for (size_t i = 0; i < plans.size(); ++i) {
+      out +=
+          fmt::format("{} {} {}\n", io::format_name(plans[i].format), io::to_string(plans[i].type),
+                      plans[i].linear ? std::string("linear") : processors[i]->label());
+    }
+    return out;
+  }
+
+  std::string settings_text(
+      const std::vector<OutputPlan>& plans,
+      const std::vector<std::optional<color::ColorPipeline::Processor>>& processors,
+      const color::ColorPipeline& pipeline) const {
+    return fmt::format("{}config {}\nlinear {}\ndebug {} {}\n", settings_text(plans, processors),
+                       pipeline.describe(), pipeline.linear_source(), m_job.debug_layers,
+                       m_job.debug_light);
+  }
+
+  // Every output exists and records this job's input hash. An unreadable file is not.
+  bool all_up_to_date() const {
+    for (const OutputResult& out : m_result.outputs) {
+      std::error_code ec;
+      if (!fs::is_regular_file(out.path, ec)) return false;
+      try {
+        const io::ImageFileInfo info = io::read_image_info(out.path);
+        bool same = false;
+        for (const auto& [key, value] : info.metadata) {
+          same = same || (key == "glint:input_hash" && value == m_result.input_hash);
+        }
+        if (!same) return false;
+      } catch (const Error&) {
+        return false;
+      }
+    }
+    return !m_result.outputs.empty();
   }
 
   const Job& m_job;

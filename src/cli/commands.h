@@ -1,6 +1,7 @@
 // The glint command-line subcommands: argv -> batch::Job -> run_job -> printed diagnostics and
 // "wrote X" -> exit code. The CLI is the only code that prints or picks an exit code: 0 ok,
-// 1 runtime or I/O failure, 2 scene or usage error.
+// 1 runtime or I/O failure (or, for `glint batch`, any failed scene), 2 scene or usage
+// error, 130 / 143 interrupted by SIGINT / SIGTERM.
 #pragma once
 
 #include <string>
@@ -14,11 +15,10 @@ inline constexpr int kExitScene = 2;
 
 enum class Verbosity { quiet, normal, verbose };
 
-struct RenderArgs {
-  std::string scene;
-  std::vector<std::string> outputs;  // -o, may repeat; a directory gets SCENE-STEM.png
-  std::vector<std::string> sets;     // NAME=VALUE
-  int threads = 0;
+// The flags that render and batch share.
+struct RenderFlags {
+  std::vector<std::string> sets;  // NAME=VALUE
+  int threads = 0;                // 0: all cores
   std::string ocio;
   std::string display, view, colorspace;
   int bit_depth = 0;
@@ -26,6 +26,22 @@ struct RenderArgs {
   std::string debug_light;
   bool werror = false;  // warnings are errors
   Verbosity verbosity = Verbosity::normal;
+};
+
+struct RenderArgs {
+  std::vector<std::string> scenes;
+  std::vector<std::string> outputs;  // -o, may repeat; a directory gets SCENE-STEM.png
+  RenderFlags flags;
+};
+
+struct BatchArgs {
+  std::vector<std::string> paths;  // scene files and folders
+  std::string out_dir;             // -o
+  int jobs = 1;                    // -j
+  bool force = false;
+  std::string report;  // --report FILE.json
+  std::string shard;   // --shard K/N
+  RenderFlags flags;
 };
 
 struct CheckArgs {
@@ -36,7 +52,14 @@ struct CheckArgs {
   Verbosity verbosity = Verbosity::normal;
 };
 
+struct DepsArgs {
+  std::string scene;
+  std::vector<std::string> sets;
+};
+
 int run_render(const RenderArgs& args);
+int run_batch(const BatchArgs& args);
 int run_check(const CheckArgs& args);
+int run_deps(const DepsArgs& args);
 
 }  // namespace glint::cli

@@ -1,5 +1,7 @@
 #include "cli/job_printing.h"
 
+#include <sys/resource.h>
+
 #include <cstdio>
 #include <cstdlib>
 
@@ -20,6 +22,58 @@ bool parse_sets(const std::vector<std::string>& sets, std::vector<scene::ParamOv
     out.push_back({s.substr(0, eq), s.substr(eq + 1)});
   }
   return true;
+}
+
+bool job_from_flags(const RenderFlags& f, batch::Job& job) {
+  if (!parse_sets(f.sets, job.overrides)) return false;
+  job.color = {f.ocio, env_ocio(), f.display, f.view, f.colorspace};
+  job.bit_depth = f.bit_depth;
+  job.debug_layers = f.debug_layers;
+  job.debug_light = f.debug_light;
+  job.threads = f.threads;
+  job.warnings_as_errors = f.werror;
+  return true;
+}
+
+std::string first_error(const batch::JobResult& result) {
+  for (const Diagnostic& d : result.diagnostics.items()) {
+    if (d.severity != Severity::error) continue;
+    std::string text = format_diagnostic(d, result.sources);
+    text = text.substr(0, text.find('\n'));
+    return d.loc.file == FileLoc::kNoFile ? "glint: " + text : text;
+  }
+  return {};
+}
+
+void print_written(const batch::JobResult& result) {
+  for (const batch::OutputResult& o : result.outputs) {
+    if (o.status == batch::OutputStatus::written) std::printf("wrote %s\n", o.path.c_str());
+  }
+}
+
+void print_verbose(const std::string& scene_path, const batch::JobResult& r) {
+  const batch::SceneSummary& s = r.scene;
+  std::printf("scene %s: %dx%d, %d spp, %zu objects, %zu triangles, %zu lights\n",
+              scene_path.c_str(), s.width, s.height, s.samples, s.objects, s.triangles, s.lights);
+  std::printf("time: load %.1f ms, colour setup %.1f ms, render %.1f ms, write %.1f ms\n",
+              r.timings.load, r.timings.colour_setup, r.timings.render, r.timings.write);
+  const render::RenderStats& st = r.stats;
+  std::printf("work: %zu triangles rasterized, %zu samples covered, %zu shaded\n",
+              st.triangles_rasterized, st.covered_samples, st.shaded);
+  std::printf(
+      "render stages: vertex %.1f ms, setup+binning %.1f ms, lighting %.1f ms, "
+      "tiles %.1f ms\n",
+      st.vertex_ms, st.setup_ms, st.lighting_ms, st.tiles_ms);
+  const auto mib = [](size_t b) { return double(b) / (1024.0 * 1024.0); };
+  std::printf(
+      "frame buffers: geometry %.1f MiB, setup %.1f MiB, visibility %.1f MiB, "
+      "shading %.1f MiB, image %.1f MiB\n",
+      mib(st.geometry_bytes), mib(st.setup_bytes), mib(st.visibility_bytes), mib(st.shading_bytes),
+      mib(st.image_bytes));
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  std::printf("peak memory: %.1f MiB (whole process, image writing included)\n",
+              double(usage.ru_maxrss) / 1024.0);
 }
 
 std::string env_ocio() {

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "cli/commands.h"
 #include "glint/batch/job.h"
 #include "glint/scene/build.h"
 
@@ -12,6 +13,18 @@ namespace glint::cli {
 
 // Splits NAME=VALUE; returns false (and prints why) when a flag has no '=' or no name.
 bool parse_sets(const std::vector<std::string>& sets, std::vector<scene::ParamOverride>& out);
+
+// The job every scene of a render or batch starts from; false (printed why) on a bad --set.
+bool job_from_flags(const RenderFlags& flags, batch::Job& job);
+
+// The first error of `result` as one line ("FILE:L:C: error: MESSAGE"), or empty.
+std::string first_error(const batch::JobResult& result);
+
+// Prints the "wrote PATH" lines of `result` to stdout.
+void print_written(const batch::JobResult& result);
+
+// What --verbose prints about a rendered job.
+void print_verbose(const std::string& scene_path, const batch::JobResult& result);
 
 // The value of $OCIO, or empty.
 std::string env_ocio();

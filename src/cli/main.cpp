@@ -1,63 +1,132 @@
-// glint's command line: parses flags with CLI11 and dispatches to the subcommands.
+// glint's command line: parses flags with CLI11, installs the interrupt handler and dispatches
+// to the subcommands.
+#include <signal.h>
 #include <tbb/global_control.h>
 #include <tbb/info.h>
+#include <unistd.h>
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
-#include <new>
-
 #include <cstdio>
 #include <exception>
+#include <new>
 
 #include "cli/commands.h"
 #include "glint/color/color_pipeline.h"
 #include "glint/core/version.h"
+#include "glint/io/image_writer.h"
+
+namespace {
+
+using namespace glint::cli;
+
+// SIGINT and SIGTERM abandon the jobs in flight: their temporary files are unlinked (the only
+// files a job has open; finished images are complete and renamed) and the process exits 128 +
+// the signal, as a shell reports it. Rerunning the batch resumes: finished outputs are up to
+// date. Only async-signal-safe calls here.
+extern "C" void on_interrupt(int sig) {
+  glint::io::remove_temp_files_in_flight();
+  static const char kMessage[] = "\nglint: interrupted\n";
+  [[maybe_unused]] const ssize_t n = ::write(2, kMessage, sizeof kMessage - 1);
+  ::_exit(128 + sig);
+}
+
+void install_interrupt_handler() {
+  struct sigaction sa {};
+  sa.sa_handler = on_interrupt;
+  sigemptyset(&sa.sa_mask);
+  sigaddset(&sa.sa_mask, SIGINT);
+  sigaddset(&sa.sa_mask, SIGTERM);
+  sigaction(SIGINT, &sa, nullptr);
+  sigaction(SIGTERM, &sa, nullptr);
+}
+
+// An option that takes exactly one value each time it is given, so that `--set x=1 SCENE`
+// leaves SCENE to the positional arguments.
+CLI::Option* one_per_use(CLI::Option* o) {
+  return o->allow_extra_args(false);
+}
+
+// The flags of render and batch.
+void add_render_flags(CLI::App* cmd, RenderFlags& f) {
+  one_per_use(cmd->add_option("--set", f.sets,
+                              "Override a scene parameter: NAME=VALUE (may "
+                              "repeat)"))
+      ->type_name("NAME=VALUE");
+  cmd->add_option("--threads", f.threads, "Render threads in all (default: all cores)")
+      ->check(CLI::Range(1, 1024));
+  cmd->add_option("--ocio", f.ocio, "OpenColorIO config file (default: $OCIO, else built-in)")
+      ->type_name("CONFIG");
+  auto* display = cmd->add_option("--display", f.display, "OCIO display for PNG/TIFF/JPEG");
+  auto* view = cmd->add_option("--view", f.view, "OCIO view of the display");
+  auto* cs = cmd->add_option("--colorspace", f.colorspace,
+                             "OCIO colour space to write instead of a display/view");
+  display->needs(view);
+  view->needs(display);
+  cs->excludes(display)->excludes(view);
+  cmd->add_option("--bit-depth", f.bit_depth, "8 or 16 (PNG, TIFF); 16 or 32 (EXR)")
+      ->check(CLI::IsMember({8, 16, 32}));
+  cmd->add_flag("--debug-layers", f.debug_layers,
+                "EXR: add ambient, diffuse, specular and emission layers");
+  cmd->add_option("--debug-light", f.debug_light,
+                  "EXR: also n.l, spot factor and attenuation of this light (implies "
+                  "--debug-layers)")
+      ->type_name("NAME");
+  cmd->add_flag("--werror", f.werror, "Treat warnings as errors (exit 2)");
+  auto* q = cmd->add_flag("-q,--quiet")->description("Print only errors");
+  auto* v = cmd->add_flag("-v,--verbose")->description("Print timings and statistics");
+  q->excludes(v);
+}
+
+void finish_render_flags(CLI::App* cmd, RenderFlags& f) {
+  f.verbosity = cmd->count("-q")   ? Verbosity::quiet
+                : cmd->count("-v") ? Verbosity::verbose
+                                   : Verbosity::normal;
+  if (!f.debug_light.empty()) f.debug_layers = true;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
-  using namespace glint::cli;
   CLI::App app{"glint: a scene-description batch renderer for shading studies"};
   app.require_subcommand(1);
   app.set_version_flag("--version", std::string("glint ") + glint::kVersion);
 
   RenderArgs r;
-  CLI::App* render = app.add_subcommand("render", "Render a scene to PNG, EXR, TIFF or JPEG");
-  render->add_option("scene", r.scene, "Scene file (.glint)")->required();
-  render
-      ->add_option("-o,--output", r.outputs,
-                   "Output image; may repeat (one render, several files). A directory gets "
-                   "SCENE.png. Default: the scene's output block, else SCENE.png")
+  CLI::App* render = app.add_subcommand("render", "Render scenes to PNG, EXR, TIFF or JPEG");
+  render->add_option("scenes", r.scenes, "Scene files (.glint)")->required();
+  one_per_use(
+      render->add_option("-o,--output", r.outputs,
+                         "Output image; may repeat (one render, several files). A directory gets "
+                         "SCENE.png. Default: the scene's output block, else SCENE.png. With "
+                         "several scenes, only directories"))
       ->type_name("OUT");
-  render->add_option("--set", r.sets, "Override a scene parameter: NAME=VALUE (may repeat)")
-      ->type_name("NAME=VALUE");
-  render->add_option("--threads", r.threads, "Render threads (default: all cores)")
-      ->check(CLI::Range(1, 1024));
-  render->add_option("--ocio", r.ocio, "OpenColorIO config file (default: $OCIO, else built-in)")
-      ->type_name("CONFIG");
-  auto* display = render->add_option("--display", r.display, "OCIO display for PNG/TIFF/JPEG");
-  auto* view = render->add_option("--view", r.view, "OCIO view of the display");
-  auto* cs = render->add_option("--colorspace", r.colorspace,
-                                "OCIO colour space to write instead of a display/view");
-  display->needs(view);
-  view->needs(display);
-  cs->excludes(display)->excludes(view);
-  render->add_option("--bit-depth", r.bit_depth, "8 or 16 (PNG, TIFF); 16 or 32 (EXR)")
-      ->check(CLI::IsMember({8, 16, 32}));
-  render->add_flag("--debug-layers", r.debug_layers,
-                   "EXR: add ambient, diffuse, specular and emission layers");
-  render
-      ->add_option("--debug-light", r.debug_light,
-                   "EXR: also n.l, spot factor and attenuation of this light (implies "
-                   "--debug-layers)")
-      ->type_name("NAME");
-  render->add_flag("--werror", r.werror, "Treat warnings as errors (exit 2)");
-  auto* rq = render->add_flag("-q,--quiet")->description("Print only errors");
-  auto* rv = render->add_flag("-v,--verbose")->description("Print timings and statistics");
-  rq->excludes(rv);
+  add_render_flags(render, r.flags);
+
+  BatchArgs b;
+  CLI::App* batch = app.add_subcommand(
+      "batch", "Render every scene of folders and files into a mirrored output folder");
+  batch->add_option("paths", b.paths, "Scene files and folders (searched recursively)")->required();
+  batch->add_option("-o,--output", b.out_dir, "Output folder (created)")
+      ->required()
+      ->type_name("OUTDIR");
+  batch->add_option("-j,--jobs", b.jobs, "Scenes rendered at once (they share the threads)")
+      ->check(CLI::Range(1, 64));
+  batch->add_flag("--force", b.force, "Render up-to-date scenes too");
+  batch->add_option("--report", b.report, "Write a JSON report of every job")
+      ->type_name("FILE.json");
+  batch
+      ->add_option("--shard", b.shard,
+                   "Render only shard K of N (job i when i mod N = K-1); default: the "
+                   "Slurm array task, else all")
+      ->type_name("K/N");
+  add_render_flags(batch, b.flags);
 
   CheckArgs c;
   CLI::App* check = app.add_subcommand("check", "Parse and validate scenes without rendering");
   check->add_option("scenes", c.scenes, "Scene files")->required();
-  check->add_option("--set", c.sets, "Override a scene parameter: NAME=VALUE (may repeat)")
+  one_per_use(
+      check->add_option("--set", c.sets, "Override a scene parameter: NAME=VALUE (may repeat)"))
       ->type_name("NAME=VALUE");
   check
       ->add_option("--ocio", c.ocio,
@@ -66,6 +135,14 @@ int main(int argc, char** argv) {
       ->type_name("CONFIG");
   check->add_flag("--werror", c.werror, "Treat warnings as errors (exit 2)");
   auto* cq = check->add_flag("-q,--quiet")->description("Print only errors");
+
+  DepsArgs d;
+  CLI::App* deps =
+      app.add_subcommand("deps", "Print the files a scene reads, one per line (for make/ninja)");
+  deps->add_option("scene", d.scene, "Scene file")->required();
+  one_per_use(
+      deps->add_option("--set", d.sets, "Override a scene parameter: NAME=VALUE (may repeat)"))
+      ->type_name("NAME=VALUE");
 
   try {
     app.parse(argc, argv);
@@ -77,17 +154,19 @@ int main(int argc, char** argv) {
   // OCIO logs warnings about valid configs (e.g. inactive colour spaces) to stderr; glint
   // reports what matters itself.
   glint::color::silence_ocio_logging();
+  install_interrupt_handler();
   try {
-    if (*render) {
-      r.verbosity = *rq ? Verbosity::quiet : *rv ? Verbosity::verbose : Verbosity::normal;
-      if (!r.debug_light.empty()) r.debug_layers = true;
+    if (*render || *batch) {
+      RenderFlags& f = *render ? r.flags : b.flags;
+      finish_render_flags(*render ? render : batch, f);
       // oneTBB caps workers at the core count and warns about larger requests; --threads N
       // asks for N, and the image is the same at any N, so allow it quietly.
       const tbb::global_control workers(
           tbb::global_control::max_allowed_parallelism,
-          size_t(std::max(r.threads, tbb::info::default_concurrency())));
-      return run_render(r);
+          size_t(std::max(f.threads, tbb::info::default_concurrency())));
+      return *render ? run_render(r) : run_batch(b);
     }
+    if (*deps) return run_deps(d);
     c.verbosity = *cq ? Verbosity::quiet : Verbosity::normal;
     return run_check(c);
   } catch (const std::bad_alloc&) {

@@ -5,15 +5,19 @@
 
 #include <OpenImageIO/imageio.h>
 #include <fcntl.h>
+#include <signal.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <filesystem>
 #include <memory>
+#include <regex>
 #include <set>
 #include <system_error>
 
@@ -126,53 +130,110 @@ std::string invalid_reason(const FloatImage& img) {
   return {};
 }
 
-// Creates (O_EXCL) a free temporary file next to `path`, keeping its extension so that OIIO
-// picks the same format: "dir/.name.tmp-<pid>-<n>.ext". Returns why not, or empty.
-std::string reserve_temp(const std::string& path, std::string& tmp_path) {
-  const fs::path p(path);
-  const fs::path dir = p.parent_path().empty() ? fs::path(".") : p.parent_path();
-  std::error_code ec;
-  if (!fs::is_directory(dir, ec)) {
-    return "directory " + quoted(dir.string()) +
-           (fs::exists(dir, ec) ? " is not a directory" : " does not exist");
+// Longest temporary path the signal-safe table holds (PATH_MAX on Linux).
+constexpr size_t kMaxTempPathBytes = 4096;
+
+// A slot of the table of temporary files in flight. States: free, being filled, registered,
+// claimed by the signal handler (which then owns the path and never gives it back).
+enum TempSlotState : int { kSlotFree, kSlotFilling, kSlotRegistered, kSlotClaimed };
+struct TempSlot {
+  std::atomic<int> state{kSlotFree};
+  char path[kMaxTempPathBytes];
+};
+static_assert(std::atomic<int>::is_always_lock_free, "the signal handler reads the states");
+// The one mutable global of glint: a signal handler has no other way to find the files.
+TempSlot g_temp_slots[kMaxTempFiles];
+
+// The slot now holding `path`, or -1 (no free slot or a path too long).
+int register_temp(const std::string& path) {
+  if (path.size() >= kMaxTempPathBytes) return -1;
+  for (int i = 0; i < kMaxTempFiles; ++i) {
+    int expected = kSlotFree;
+    if (!g_temp_slots[i].state.compare_exchange_strong(expected, kSlotFilling)) continue;
+    std::memcpy(g_temp_slots[i].path, path.c_str(), path.size() + 1);
+    g_temp_slots[i].state.store(kSlotRegistered);
+    return i;
   }
-  std::string prefix = ".";  // appended, not `"." + s`: GCC 12 warns falsely on that
-  prefix += p.stem().string();
-  prefix += ".tmp-" + std::to_string(::getpid()) + "-";
-  for (int n = 0; n < kMaxTempAttempts; ++n) {
-    const std::string tmp = (dir / (prefix + std::to_string(n) + p.extension().string())).string();
-    const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
-    if (fd >= 0) {
-      ::close(fd);
-      tmp_path = tmp;
-      return {};
-    }
-    if (errno != EEXIST) {
-      return "cannot create a temporary file in " + quoted(dir.string()) + ": " +
-             std::generic_category().message(errno);
-    }
-  }
-  return "no free temporary file name in " + quoted(dir.string());
+  return -1;
 }
 
-// Removes the temporary file unless released.
+void unregister_temp(int slot) {
+  if (slot < 0) return;
+  int expected = kSlotRegistered;
+  // Fails only when the handler claimed it: the process is exiting and the handler unlinks.
+  g_temp_slots[slot].state.compare_exchange_strong(expected, kSlotFree);
+}
+
+// A temporary file next to the destination, registered for the signal handler from before it
+// exists until after the rename; removed and unregistered unless released.
 class TempFile {
  public:
-  explicit TempFile(std::string path) : m_path(std::move(path)) {}
+  TempFile() = default;
   ~TempFile() {
     if (!m_path.empty()) {
       std::error_code ec;
       fs::remove(m_path, ec);
     }
+    unregister_temp(m_slot);
   }
   TempFile(const TempFile&) = delete;
   TempFile& operator=(const TempFile&) = delete;
+
+  // Creates (O_EXCL) a free name "dir/.name.tmp-<pid>-<n>.ext", keeping the extension so that
+  // OIIO picks the same format. Returns why not, or empty.
+  std::string create(const std::string& path) {
+    const fs::path dir =
+        fs::path(path).parent_path().empty() ? fs::path(".") : fs::path(path).parent_path();
+    std::error_code ec;
+    if (!fs::is_directory(dir, ec)) {
+      return "directory " + quoted(dir.string()) +
+             (fs::exists(dir, ec) ? " is not a directory" : " does not exist");
+    }
+    for (int n = 0; n < kMaxTempAttempts; ++n) {
+      const std::string tmp = temp_path_for(path, long(::getpid()), n);
+      const int slot = register_temp(tmp);
+      if (slot < 0) {
+        return "more than " + std::to_string(kMaxTempFiles) +
+               " files are being written at once (or the path is too long)";
+      }
+      const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+      if (fd >= 0) {
+        ::close(fd);
+        m_path = tmp;
+        m_slot = slot;
+        return {};
+      }
+      const int err = errno;
+      unregister_temp(slot);
+      if (err != EEXIST) {
+        return "cannot create a temporary file in " + quoted(dir.string()) + ": " +
+               std::generic_category().message(err);
+      }
+    }
+    return "no free temporary file name in " + quoted(dir.string());
+  }
+
   const std::string& path() const { return m_path; }
-  void release() { m_path.clear(); }
+  // After the rename: nothing left to remove.
+  void release() {
+    m_path.clear();
+    unregister_temp(m_slot);
+    m_slot = -1;
+  }
 
  private:
   std::string m_path;
+  int m_slot = -1;
 };
+
+// Renames the finished temporary file onto `path`; returns why not, or empty.
+std::string commit(TempFile& tmp, const std::string& path) {
+  std::error_code ec;
+  fs::rename(tmp.path(), path, ec);
+  if (ec) return "cannot rename " + quoted(tmp.path()) + " to it: " + ec.message();
+  tmp.release();
+  return {};
+}
 
 // The object's error, else OIIO's global one (create/open failures leave it there).
 template <typename T>
@@ -345,9 +406,8 @@ std::string write_file(const std::string& path, const FloatImage& img,
     spec.attribute(key, value);
   }
 
-  std::string tmp_path;
-  if (std::string reason = reserve_temp(path, tmp_path); !reason.empty()) return reason;
-  TempFile tmp(tmp_path);
+  TempFile tmp;
+  if (std::string reason = tmp.create(path); !reason.empty()) return reason;
   auto out = OIIO::ImageOutput::create(tmp.path());
   if (!out) return oiio_error(out.get());
   if (!out->open(tmp.path(), spec)) return oiio_error(out.get());
@@ -355,11 +415,27 @@ std::string write_file(const std::string& path, const FloatImage& img,
   const bool closed = out->close();
   if (!wrote || !closed) return oiio_error(out.get());
   out.reset();
-  std::error_code ec;
-  fs::rename(tmp.path(), path, ec);
-  if (ec) return "cannot rename " + quoted(tmp.path()) + " to it: " + ec.message();
-  tmp.release();
-  return {};
+  return commit(tmp, path);
+}
+
+std::string write_bytes(const std::string& path, const std::string& bytes) {
+  TempFile tmp;
+  if (std::string reason = tmp.create(path); !reason.empty()) return reason;
+  const int fd = ::open(tmp.path().c_str(), O_WRONLY | O_TRUNC | O_CLOEXEC);
+  if (fd < 0) return std::generic_category().message(errno);
+  size_t done = 0;
+  while (done < bytes.size()) {
+    const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) {
+      const int err = errno;
+      ::close(fd);
+      return std::generic_category().message(err);
+    }
+    done += size_t(n);
+  }
+  if (::close(fd) != 0) return std::generic_category().message(errno);
+  return commit(tmp, path);
 }
 
 }  // namespace
@@ -375,6 +451,48 @@ bool write_image(const std::string& path, const FloatImage& img, const WriteOpti
 void write_image(const std::string& path, const FloatImage& img, const WriteOptions& options) {
   Diagnostics diags;
   if (!write_image(path, img, options, diags)) throw Error(diags.items().front().message);
+}
+
+bool write_file_atomic(const std::string& path, const std::string& bytes, Diagnostics& diags,
+                       FileLoc loc) {
+  const std::string reason = write_bytes(path, bytes);
+  if (reason.empty()) return true;
+  diags.error(loc, "cannot write " + quoted(path) + ": " + reason);
+  return false;
+}
+
+void remove_temp_files_in_flight() noexcept {
+  for (TempSlot& slot : g_temp_slots) {
+    int expected = kSlotRegistered;
+    if (slot.state.compare_exchange_strong(expected, kSlotClaimed)) ::unlink(slot.path);
+  }
+}
+
+std::string temp_path_for(const std::string& path, long pid, int n) {
+  const fs::path p(path);
+  std::string name = ".";  // appended, not `"." + s`: GCC 12 warns falsely on that
+  name += p.stem().string();
+  name += ".tmp-" + std::to_string(pid) + "-" + std::to_string(n) + p.extension().string();
+  return (p.parent_path() / name).string();
+}
+
+int remove_stale_temp_files(const std::string& dir) {
+  // temp_path_for's names: "." STEM ".tmp-" PID "-" N EXT, EXT a dot and no other dot.
+  static const std::regex kTempName(R"(\.(.+)\.tmp-([0-9]{1,9})-([0-9]{1,9})(\.[^.]*)?)");
+  int removed = 0;
+  std::error_code ec;
+  fs::directory_iterator it(dir.empty() ? fs::path(".") : fs::path(dir), ec);
+  for (; !ec && it != fs::directory_iterator(); it.increment(ec)) {
+    const std::string name = it->path().filename().string();
+    std::smatch m;
+    if (!std::regex_match(name, m, kTempName)) continue;
+    const long pid = std::stol(m[2].str());
+    if (pid == long(::getpid()) || pid <= 0) continue;
+    if (::kill(pid_t(pid), 0) == 0 || errno == EPERM) continue;  // alive (or another user's)
+    std::error_code rm;
+    if (fs::is_regular_file(it->symlink_status(rm)) && fs::remove(it->path(), rm)) ++removed;
+  }
+  return removed;
 }
 
 FloatImage read_image(const std::string& path) {

@@ -1,10 +1,12 @@
 // A job: one scene rendered (or checked) to its outputs, as a value in and a value out.
 // run_job loads, plans, colour-manages, renders and writes; it never throws and never prints:
 // every failure is a diagnostic in the result, and every output is attempted and reported.
+// Every write also removes the temporary files a killed glint left in the output's folder.
 // The home of batch, sweep and shard work. Does not parse argv or pick exit codes (src/cli/).
 #pragma once
 
 #include <cstddef>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -20,6 +22,7 @@ namespace glint::batch {
 enum class JobMode {
   render,  // load, plan, render, write
   check,   // load and check the output block's colour names against the config
+  deps,    // load only: JobResult::inputs, the files the scene reads
 };
 
 struct Job {
@@ -36,6 +39,11 @@ struct Job {
   // RenderOptions until the thread arena becomes an explicit input of render.
   int threads = 0;
   bool warnings_as_errors = false;  // --werror
+  // Batch: skip the render when every output exists and records this job's input hash
+  // (glint:input_hash); false (--force, glint render) renders anyway.
+  bool skip_up_to_date = false;
+  // Batch: create the outputs' missing directories instead of failing them.
+  bool create_directories = false;
 };
 
 enum class JobStatus {
@@ -44,7 +52,7 @@ enum class JobStatus {
   runtime_failure,  // the machine failed it: I/O, memory, OCIO config (exit 1)
 };
 
-enum class OutputStatus { written, failed, not_attempted };
+enum class OutputStatus { written, up_to_date, failed, not_attempted };
 
 struct OutputResult {
   std::string path;
@@ -67,6 +75,10 @@ struct JobResult {
   SourceManager sources;              // the text the diagnostics' locations point into
   std::vector<OutputResult> outputs;  // every planned output, in -o order
   bool rendered = false;
+  bool up_to_date = false;          // skipped: every output already had this input hash
+  std::string input_hash;           // see input_hash.h; empty when the job failed before it
+  std::vector<std::string> inputs;  // files the scene read (see scene_inputs)
+  std::map<std::string, std::string> params;  // the resolved parameters
   SceneSummary scene;
   render::RenderStats stats;
   JobTimings timings;

@@ -62,6 +62,26 @@ bool write_image(const std::string& path, const FloatImage& img, const WriteOpti
 // The same for tools and tests without Diagnostics: throws glint::Error with the message.
 void write_image(const std::string& path, const FloatImage& img, const WriteOptions& options);
 
+// Writes `bytes` to `path` atomically (temporary file, then rename), like write_image: for
+// reports and manifests. An error (naming the path) at `loc` in `diags` and false on failure.
+bool write_file_atomic(const std::string& path, const std::string& bytes, Diagnostics& diags,
+                       FileLoc loc = kNoLoc);
+
+// Temporary files of writes in flight, for a signal handler: every write registers its
+// temporary path before creating it and unregisters it after the rename, in a fixed table of
+// kMaxTempFiles slots (a write finding no free slot fails with a diagnostic).
+// remove_temp_files_in_flight unlinks every registered path and is async-signal-safe (atomics
+// and unlink only): call it from a SIGINT/SIGTERM handler before _exit.
+inline constexpr int kMaxTempFiles = 64;  // concurrent writes: one per batch job, -j <= 64
+void remove_temp_files_in_flight() noexcept;
+
+// glint's temporary name for `path`, attempt `n`, in process `pid`: "DIR/.STEM.tmp-PID-N.EXT".
+std::string temp_path_for(const std::string& path, long pid, int n);
+// Removes the temporary files that a killed glint left in `dir`: names matching the pattern of
+// temp_path_for exactly whose PID is no live process. Returns how many it removed; a
+// directory that cannot be read removes nothing.
+int remove_stale_temp_files(const std::string& dir);
+
 // Reads every channel as float (integer files scaled to 0..1). Throws glint::Error.
 FloatImage read_image(const std::string& path);
 

@@ -115,6 +115,9 @@ struct Scene {
   OutputSettings output;
   // Resolved parameter values (after --set) as text, e.g. "32" or "[1 0 0]", for metadata.
   std::map<std::string, std::string> params;
+  // Files read besides scene text (heightfield images, glTF), as opened, in first-use order:
+  // what `glint deps` lists and the batch's up-to-date hash covers.
+  std::vector<std::string> input_files;
 };
 
 }  // namespace glint
