@@ -100,6 +100,13 @@ endif()
 if(GLINT_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+  # A real one-node Slurm (root, slurm-wlm, munge): a batch as a job array against one
+  # process. Skipped, with the reason, where Slurm cannot start; `ctest -LE farm` leaves it out.
+  add_test(NAME farm.SlurmArrayEqualsOneProcess
+           COMMAND ${PROJECT_SOURCE_DIR}/scripts/farm-test.sh $<TARGET_FILE:glint>
+                   ${PROJECT_BINARY_DIR}/farm_test)
+  set_tests_properties(farm.SlurmArrayEqualsOneProcess PROPERTIES LABELS farm
+                       SKIP_RETURN_CODE 77 TIMEOUT 300)
 endif()
 if(GLINT_BUILD_BENCH AND NOT GLINT_SANITIZE)
   add_subdirectory(bench)

@@ -76,7 +76,11 @@ std::string input_hash(const SourceManager& sources, const Scene& scene,
                        const std::string& settings) {
   Sha256 h;
   h.piece("glint", kVersion);
-  for (uint32_t f = 0; f < sources.file_count(); ++f) h.piece("source", sources.text(f));
+  // --set texts are covered by the resolved parameters: `--set g=0.5` of a scene whose g is
+  // 0.5 is the same image, and hashes the same.
+  for (uint32_t f = 0; f < sources.file_count(); ++f) {
+    if (!is_pseudo_file(sources.name(f))) h.piece("source", sources.text(f));
+  }
   for (const std::string& name : scene.input_files) {
     std::ifstream in(name, std::ios::binary);
     if (!in) {

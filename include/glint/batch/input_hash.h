@@ -16,7 +16,7 @@ namespace glint::batch {
 std::vector<std::string> scene_inputs(const SourceManager& sources, const Scene& scene);
 
 // SHA-256 (OpenSSL), as 64 lower-case hex digits, of: the glint version, the text of every
-// source (scene, includes, --set overrides) in load order, the bytes of every
+// source file (scene, includes; not the --set pseudo-files) in load order, the bytes of every
 // Scene::input_files file (or a marker when it cannot be read now), the resolved parameters,
 // and `settings` (what else changes the pixels: formats, pixel types, colour transforms,
 // debug layers). Each piece is length-prefixed, so no two inputs hash the same text. File
