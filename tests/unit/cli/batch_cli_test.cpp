@@ -208,8 +208,8 @@ TEST(CliBatch, FailuresDoNotStopItAndExitOne) {
 fs::path make_many(const std::string& name, int count, int size) {
   const fs::path d = scratch(name);
   for (int i = 0; i < count; ++i) {
-    const std::string name = fmt::format("{}{:02}.glint", i % 2 ? "sc/deep/t" : "sc/s", i);
-    write(d / name, scene(i - count / 2, size));
+    const std::string file = fmt::format("{}{:02}.glint", i % 2 ? "sc/deep/t" : "sc/s", i);
+    write(d / file, scene(i - count / 2, size));
   }
   return d;
 }
