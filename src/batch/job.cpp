@@ -184,17 +184,18 @@ class Runner {
     // A missing directory fails its output before the render, not after it has taken minutes;
     // the other outputs go on.
     size_t writable = 0;
-    for (const OutputPlan& plan : plans) {
-      const fs::path dir = fs::path(plan.path).parent_path();
+    for (size_t i = 0; i < plans.size(); ++i) {
+      const fs::path dir = fs::path(plans[i].path).parent_path();
       std::error_code ec;
       if (m_job.create_directories && !dir.empty()) fs::create_directories(dir, ec);
       if (!dir.empty() && !fs::is_directory(dir, ec)) {
-        diags().error(plan.loc, fmt::format("cannot write \"{}\": no directory \"{}\"", plan.path,
-                                            dir.string()));
-        m_result.outputs[size_t(&plan - plans.data())].status = OutputStatus::failed;
+        diags().error(plans[i].loc, fmt::format("cannot write \"{}\": no directory \"{}\"",
+                                                plans[i].path, dir.string()));
+        m_result.outputs[i].status = OutputStatus::failed;
         fail(JobStatus::runtime_failure);
       } else {
         ++writable;
+        // What a killed glint left there goes before this job adds its own temporary file.
         io::remove_stale_temp_files(dir.string());
       }
     }
