@@ -485,7 +485,8 @@ int remove_stale_temp_files(const std::string& dir) {
   for (; !ec && it != fs::directory_iterator(); it.increment(ec)) {
     const std::string name = it->path().filename().string();
     std::smatch m;
-    if (!std::regex_match(name, m, kTempName)) continue;
+    // The cheap test first: a batch calls this once per job on folders of finished images.
+    if (name.find(".tmp-") == std::string::npos || !std::regex_match(name, m, kTempName)) continue;
     const long pid = std::stol(m[2].str());
     if (pid == long(::getpid()) || pid <= 0) continue;
     if (::kill(pid_t(pid), 0) == 0 || errno == EPERM) continue;  // alive (or another user's)
