@@ -283,7 +283,12 @@ class Reader {
       : m_model(m), m_path(path), m_loc(loc), m_diags(diags) {}
 
   void error(const std::string& element, const std::string& message) {
-    m_diags.error(m_loc, fmt::format("{}: {}: {}", m_path, element, message));
+    error_at(m_loc, element, message);
+  }
+  // At `loc` (the scene-file value that named the element) when it is known, else the entry.
+  void error_at(FileLoc loc, const std::string& element, const std::string& message) {
+    m_diags.error(loc.file == FileLoc::kNoFile ? m_loc : loc,
+                  fmt::format("{}: {}: {}", m_path, element, message));
   }
   void warning(const std::string& element, const std::string& message) {
     m_diags.warning(m_loc, fmt::format("{}: {}: {}", m_path, element, message));
@@ -677,10 +682,10 @@ class Loader {
         if (m_model.scenes[i].name == options.scene && found < 0) found = int(i);
       }
       if (found < 0) {
-        const std::string near = closest_match(options.scene, names);
-        m_reader.error("scenes",
-                       fmt::format("no scene is named \"{}\"{}", options.scene,
-                                   near.empty() ? "" : " (did you mean \"" + near + "\"?)"));
+        const std::string near = suggest(options.scene, names);
+        m_reader.error_at(options.scene_loc, "scenes",
+                          fmt::format("no scene is named \"{}\"{}", options.scene,
+                                      near.empty() ? "" : " (did you mean \"" + near + "\"?)"));
         return false;
       }
       scene_nodes = m_model.scenes[size_t(found)].nodes;
@@ -729,15 +734,17 @@ class Loader {
       if (m_model.nodes[i].name == options.node) matches.push_back(int(i));
     }
     if (matches.empty()) {
-      const std::string near = closest_match(options.node, names);
-      m_reader.error("nodes", fmt::format("no node is named \"{}\"{}", options.node,
-                                          near.empty() ? "" : " (did you mean \"" + near + "\"?)"));
+      const std::string near = suggest(options.node, names);
+      m_reader.error_at(options.node_loc, "nodes",
+                        fmt::format("no node is named \"{}\"{}", options.node,
+                                    near.empty() ? "" : " (did you mean \"" + near + "\"?)"));
       return false;
     }
     if (matches.size() > 1) {
-      m_reader.error("nodes", fmt::format("{} nodes are named \"{}\" (nodes[{}] and nodes[{}] "
-                                          "first); name one that is unique",
-                                          matches.size(), options.node, matches[0], matches[1]));
+      m_reader.error_at(options.node_loc, "nodes",
+                        fmt::format("{} nodes are named \"{}\" (nodes[{}] and nodes[{}] "
+                                    "first); name one that is unique",
+                                    matches.size(), options.node, matches[0], matches[1]));
       return false;
     }
     // Walk up to its root (the forest check bounds the walk), composing the ancestors.
@@ -750,8 +757,8 @@ class Loader {
     bool in_scene = false;
     for (int r : scene_nodes) in_scene = in_scene || r == root;
     if (!in_scene || chain.size() > m_model.nodes.size()) {
-      m_reader.error(fmt::format("nodes[{}]", node),
-                     fmt::format("node \"{}\" is not in {}", options.node, scene_where));
+      m_reader.error_at(options.node_loc, fmt::format("nodes[{}]", node),
+                        fmt::format("node \"{}\" is not in {}", options.node, scene_where));
       return false;
     }
     mat4 world(1.0f);

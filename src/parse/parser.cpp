@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <cctype>
 #include <filesystem>
 #include <map>
 #include <string_view>
@@ -457,8 +458,22 @@ class FileParser {
                     "include paths are relative to the including file");
       return;
     }
+    if (is_gltf(display, m_sources.text(*id))) {
+      // Lexing a model would give one error per binary byte (hundreds) and say nothing useful.
+      m_diags.error(path_tok.loc, fmt::format("\"{}\" is a glTF file, not a glint scene", display),
+                    fmt::format("place it with `gltf NAME \"{}\" {{ }}`", path_tok.text));
+      return;
+    }
     FileParser sub(*id, m_sources, m_diags, m_include_depth + 1);
     sub.parse_file(root, root_seen, nullptr);
+  }
+
+  // By the GLB magic, or the .gltf/.glb extension (a .gltf file is JSON).
+  static bool is_gltf(const std::string& path, std::string_view text) {
+    if (text.starts_with("glTF")) return true;
+    std::string ext = fs::path(path).extension().string();
+    for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
+    return ext == ".gltf" || ext == ".glb";
   }
 
   // Skips one token; an opening bracket or brace is skipped with everything up to its match.

@@ -24,6 +24,7 @@ constexpr std::array kCameraKeys{
     KeySpec{"height", 1, none, nullptr, "height NUMBER"},
     KeySpec{"near", 1, none, nullptr, "near NUMBER"},
     KeySpec{"far", 1, none, nullptr, "far NUMBER"},
+    KeySpec{"gltf", 1, none, nullptr, "gltf \"ENTRY/CAMERA\""},
 };
 constexpr BlockSchema kCamera{"camera", kCameraKeys};
 
@@ -105,6 +106,33 @@ constexpr std::array kObjectKeys{
 };
 constexpr BlockSchema kObject{"object", kObjectKeys};
 
+// `lines` (NPR) joins material, shading and cull here and in kGltfKeys when it exists.
+constexpr std::array kGltfOverrideKeys{
+    KeySpec{"material", 1, instead, &kMaterial, "material NAME | material { ... }"},
+    KeySpec{"shading", 1, none, nullptr, "shading flat|flat_provoking|gouraud|phong|blinn_phong"},
+    KeySpec{"cull", 1, none, nullptr, "cull none|back|front"},
+};
+constexpr BlockSchema kGltfOverride{"override", kGltfOverrideKeys};
+
+constexpr std::array kGltfKeys{
+    KeySpec{"scene", 1, none, nullptr, "scene \"GLTF SCENE NAME\""},
+    KeySpec{"node", 1, none, nullptr, "node \"GLTF NODE NAME\""},
+    KeySpec{"translate", 1, none, nullptr, "translate [X Y Z]", true},
+    KeySpec{"rotate", 2, none, nullptr, "rotate ANGLE [X Y Z]", true},
+    KeySpec{"scale", 1, none, nullptr, "scale S | [SX SY SZ]", true},
+    KeySpec{"matrix", 1, none, nullptr, "matrix [16 numbers, column-major]", true},
+    KeySpec{"material", 1, instead, &kMaterial, "material NAME | material { ... }"},
+    KeySpec{"shading", 1, none, nullptr, "shading flat|flat_provoking|gouraud|phong|blinn_phong"},
+    KeySpec{"cull", 1, none, nullptr, "cull none|back|front"},
+    KeySpec{"crease", 1, none, nullptr, "crease ANGLE"},
+    KeySpec{"lights", 1, none, nullptr, "lights on|off"},
+    KeySpec{"light_scale", 1, none, nullptr, "light_scale NUMBER"},
+    KeySpec{"override", 1, required, &kGltfOverride, "override \"OBJECT GLOB\" { ... }", true},
+    KeySpec{"override_material", 1, required, &kGltfOverride,
+            "override_material \"GLTF MATERIAL GLOB\" { ... }", true},
+};
+constexpr BlockSchema kGltf{"gltf", kGltfKeys};
+
 constexpr std::array kOutputKeys{
     KeySpec{"file", 1, none, nullptr, "file \"PATH\""},
     KeySpec{"colorspace", 1, none, nullptr, "colorspace \"NAME\""},
@@ -126,6 +154,7 @@ constexpr std::array kRootKeys{
     KeySpec{"material", 1, required, &kMaterial, "material NAME { ... }", true},
     KeySpec{"object", 1, required, &kObject, "object NAME { ... }", true},
     KeySpec{"output", 0, required, &kOutput, "output { ... }"},
+    KeySpec{"gltf", 2, required, &kGltf, "gltf NAME \"PATH\" { ... }", true},
 };
 constexpr BlockSchema kRoot{"top level", kRootKeys};
 

@@ -11,6 +11,7 @@
 #include "glint/geom/primitives.h"
 #include "glint/parse/ast.h"
 #include "scene/build_context.h"
+#include "scene/entry_reader.h"
 
 namespace glint::scene {
 
@@ -21,6 +22,11 @@ void build_light(const ast::Entry& block, BuildContext& cx);
 void build_named_material(const ast::Entry& block, BuildContext& cx);
 void build_object(const ast::Entry& block, BuildContext& cx);
 void build_output(const ast::Entry& block, BuildContext& cx);
+// `gltf NAME "PATH" { ... }` (gltf_block.cpp): one object per drawn glTF primitive, the
+// file's lights, and its cameras for `camera { gltf "NAME/CAMERA" }`.
+void build_gltf(const ast::Entry& block, BuildContext& cx);
+// Gives the scene the glTF camera a `camera { gltf ... }` named, once every entry is built.
+void resolve_gltf_camera(BuildContext& cx);
 
 // The material of a `material NAME { ... }` or inline `material { ... }` block.
 MaterialDef material_block(const ast::Entry& block, const std::string& name, BuildContext& cx);
@@ -28,6 +34,11 @@ MaterialDef material_block(const ast::Entry& block, const std::string& name, Bui
 void resolve_materials(BuildContext& cx);
 // A warning at each `back` material when the light model is one-sided (it is never used).
 void report_unused_back_materials(BuildContext& cx);
+
+// True for translate, rotate, scale and matrix.
+bool is_transform(std::string_view key);
+// Applies transform entry `e` to `model` (post-multiplied, as GL's matrix stack does).
+void transform(const ast::Entry& e, EntryReader& r, mat4& model, BuildContext& cx);
 
 // True for the keys of an object that give its geometry (icosphere, ..., heightfield, mesh).
 bool is_geometry(std::string_view key);

@@ -35,6 +35,12 @@ struct PendingMaterial {
   FileLoc loc;
 };
 
+// `camera { gltf "NAME/CAMERA" }`, resolved once every gltf entry is built.
+struct PendingCamera {
+  std::string name;
+  FileLoc loc;
+};
+
 struct BuildContext {
   BuildContext(const ast::Document& doc, const LoadOptions& options, SourceManager& source_files,
                Diagnostics& diagnostics)
@@ -68,6 +74,9 @@ struct BuildContext {
   std::vector<PendingMaterial> pending;
   std::vector<FileLoc> back_materials;  // every `back` key, for the one-sided warning
   std::map<std::string, std::shared_ptr<const geom::Mesh>> meshes;
+  std::map<std::string, FileLoc> gltf_names;   // gltf entries
+  std::map<std::string, Camera> gltf_cameras;  // "NAME/CAMERA" of every gltf entry
+  std::optional<PendingCamera> gltf_camera;
   uint64_t frame_triangles = 0;
   bool reported_frame_budget = false;
 };

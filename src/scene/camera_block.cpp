@@ -30,10 +30,24 @@ void build_camera(const ast::Entry& block, BuildContext& cx) {
       ok = false;
     }
   };
+  const ast::Entry* gltf = r.find("gltf");
   for (const ast::Entry& e : r.entries()) {
     auto v = r.value(e);
     if (!v) {
       ok = false;
+      continue;
+    }
+    if (gltf && &e != gltf) {
+      cx.diags.error(e.loc,
+                     fmt::format("\"{}\" cannot be combined with \"gltf\": the glTF camera "
+                                 "gives the whole view",
+                                 e.key),
+                     "remove one of them");
+      ok = false;
+      continue;
+    }
+    if (e.key == "gltf") {
+      if (auto n = val.string_value(*v, "gltf")) cx.gltf_camera = PendingCamera{*n, v->loc};
       continue;
     }
     if (e.key == "projection") {

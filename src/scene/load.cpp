@@ -21,6 +21,7 @@ std::optional<Scene> parse_and_build(uint32_t file, const LoadOptions& options,
 
 std::optional<Scene> load_scene(const std::string& path, const LoadOptions& options,
                                 SourceManager& sources, Diagnostics& diags) {
+  if (is_gltf_path(path)) return load_gltf_scene(path, options, diags);
   std::string error;
   std::optional<uint32_t> file = sources.load(path, kNoLoc, parse::kMaxSourceBytes, error);
   if (!file) {

@@ -9,11 +9,11 @@
 
 namespace glint::scene {
 
-namespace {
-
 bool is_transform(std::string_view key) {
   return key == "translate" || key == "rotate" || key == "scale" || key == "matrix";
 }
+
+namespace {
 
 // `matrix [16 numbers]`, column-major as glLoadMatrixf takes it; nullopt after an error.
 std::optional<mat4> matrix(const ast::Value& v, BuildContext& cx) {
@@ -46,7 +46,8 @@ std::optional<mat4> matrix(const ast::Value& v, BuildContext& cx) {
   return mm;
 }
 
-// Applies one transform entry to `model` (post-multiplied, as GL's matrix stack does).
+}  // namespace
+
 void transform(const ast::Entry& e, EntryReader& r, mat4& model, BuildContext& cx) {
   Values& val = cx.values;
   auto v = r.value(e, 0);
@@ -75,6 +76,8 @@ void transform(const ast::Entry& e, EntryReader& r, mat4& model, BuildContext& c
     if (auto m = matrix(*v, cx)) model = model * *m;
   }
 }
+
+namespace {
 
 // Adds the object's triangles to the frame's count: an error at the geometry the first time
 // the frame goes over its budget.

@@ -106,6 +106,10 @@ struct GltfLoadOptions {
   std::string scene;  // a glTF scene's name; empty: the file's default scene (or scenes[0])
   // A node's name: only its subtree is loaded, still placed by its ancestors' transforms.
   std::string node;
+  // Where the scene file gave `scene` and `node`: errors about those names are reported
+  // there rather than at the entry (kNoLoc: at the entry).
+  FileLoc scene_loc = kNoLoc;
+  FileLoc node_loc = kNoLoc;
 };
 
 // Loads `path`. Problems are reported in `diags` at `loc` (the scene entry that named the

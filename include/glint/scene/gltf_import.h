@@ -9,6 +9,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "glint/core/diagnostic.h"
@@ -94,6 +95,11 @@ Light gltf_light(const io::GltfLight& l, const mat4& placement, float intensity_
 // (glTF 2.0 §3.9.6). Warns once per file that COLOR_0 is not rendered yet.
 GltfImport import_gltf(const io::GltfModel& model, const GltfImportOptions& options, FileLoc loc,
                        Diagnostics& diags);
+
+// The pattern rule of a gltf entry's `override "GLOB"` and `override_material "GLOB"`: the
+// whole of `name` must match; `*` matches any run of characters (`/` included), `?` any one;
+// everything else matches itself, case-sensitively.
+bool gltf_name_matches(std::string_view glob, std::string_view name);
 
 // Axis-aligned world bounds of objects' vertices (model applied); min > max when empty.
 struct WorldBounds {
