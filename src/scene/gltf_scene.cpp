@@ -27,7 +27,9 @@ constexpr float kFarOverBack = 2.0f;
 constexpr float kMinRadius = 1e-3f;
 
 // The key/fill/back setup for a model without lights: directional, so that the model's size
-// does not matter, fixed to the default view (directions are where the light travels).
+// does not matter, fixed to the default view. Their sum with the 0.2 ambient stays under 1
+// on every face of a white diffuse box, so untextured-white models (textures are ignored)
+// keep their shading instead of clipping.
 struct DefaultLight {
   const char* name;
   vec3 from;  // towards the light, world space
@@ -35,9 +37,9 @@ struct DefaultLight {
   float specular;
 };
 constexpr DefaultLight kDefaultLights[] = {
-    {"key", {1.0f, 1.0f, 1.0f}, 0.8f, 0.8f},      // upper right, in front
-    {"fill", {-1.0f, 0.25f, 0.5f}, 0.35f, 0.0f},  // left, low: lifts the key's shadow side
-    {"back", {0.0f, 1.0f, -1.0f}, 0.5f, 0.5f},    // behind and above: a rim on the outline
+    {"key", {1.0f, 1.0f, 1.0f}, 0.6f, 0.6f},      // upper right, in front
+    {"fill", {-1.0f, 0.25f, 0.5f}, 0.25f, 0.0f},  // left, low: lifts the key's shadow side
+    {"back", {0.0f, 1.0f, -1.0f}, 0.25f, 0.25f},  // behind and above: lights the top and rim
 };
 
 std::string lower(std::string s) {

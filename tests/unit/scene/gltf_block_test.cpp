@@ -314,7 +314,7 @@ TEST(GltfScene, BoxOnItsOwnIsFramedAndLit) {
   EXPECT_EQ(s->lights[2].name, "back");
   EXPECT_EQ(s->lights[0].type, LightType::directional);
   EXPECT_NEAR(s->lights[0].direction.x, -1.0f / std::sqrt(3.0f), 1e-6);
-  EXPECT_EQ(s->lights[0].diffuse, vec3(0.8f));
+  EXPECT_EQ(s->lights[0].diffuse, vec3(0.6f));
 }
 
 TEST(GltfScene, OwnLightsScaledToTheBounds) {
