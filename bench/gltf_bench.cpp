@@ -1,7 +1,9 @@
 // glTF import benchmark: for each file given, the median of K runs of io::load_gltf (read,
 // parse, check, decode accessors), scene::import_gltf (meshes, normals, materials) and one
 // render::render of the result at 1280x720 (Gouraud, one headlight, a camera framing the
-// bounds from +z), after one warm-up run.
+// bounds from +z), after one warm-up run. Then the same through the scene path: a scene file
+// holding `gltf m "FILE" { }` built by scene::load_scene_text, and the file loaded on its own
+// by scene::load_scene (framing camera, default lights, Phong) and rendered at 1280x720.
 //
 //   gltf_bench [--runs K] FILE...
 //
@@ -18,6 +20,7 @@
 #include "glint/io/gltf.h"
 #include "glint/render/render.h"
 #include "glint/scene/gltf_import.h"
+#include "glint/scene/load.h"
 
 namespace {
 
@@ -104,6 +107,36 @@ int main(int argc, char** argv) {
         "import %.2f ms, render 1280x720 %.2f ms\n",
         f.c_str(), objects, meshes, drawn, runs, median(load_ms), median(import_ms),
         median(render_ms));
+    std::vector<double> entry_ms, direct_ms, direct_render_ms;
+    const std::string text = "glint 1\ngltf m \"" + f + "\" { }\n";
+    for (int r = 0; r <= runs; ++r) {
+      SourceManager sm;
+      Diagnostics d;
+      auto t = clock_type::now();
+      const auto entry = scene::load_scene_text("bench.glint", text, {}, sm, d);
+      const double em = ms_since(t);
+      t = clock_type::now();
+      auto direct = scene::load_scene(f, {}, sm, d);
+      const double dm = ms_since(t);
+      if (!entry || !direct) {
+        std::fprintf(stderr, "%s: scene path failed\n%s", f.c_str(),
+                     format_diagnostics(d, sm).c_str());
+        return 1;
+      }
+      direct->image.width = 1280;
+      direct->image.height = 720;
+      t = clock_type::now();
+      const render::RenderResult res = render::render(*direct, {});
+      const double rm = ms_since(t);
+      if (r == 0) continue;  // warm-up
+      entry_ms.push_back(em);
+      direct_ms.push_back(dm);
+      direct_render_ms.push_back(rm);
+    }
+    std::printf(
+        "%s: scene path, median of %d: gltf entry built %.2f ms, file on its own loaded %.2f "
+        "ms, rendered (Phong, 3 lights) 1280x720 %.2f ms\n",
+        f.c_str(), runs, median(entry_ms), median(direct_ms), median(direct_render_ms));
   }
   return 0;
 }

@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include <filesystem>
+#include <set>
 
 #include "glint/io/gltf.h"
 #include "glint/scene/gltf_import.h"
@@ -241,16 +242,30 @@ void build_gltf(const ast::Entry& block, BuildContext& cx) {
   }
   cx.pending.insert(cx.pending.end(), pending.begin(), pending.end());
 
+  // One glTF light (or camera) may hang from several nodes: the second and later uses are
+  // told apart by their node, `NAME/LIGHT[7]`, as nodes sharing a name are.
+  std::set<std::string> used;
+  auto unique_name = [&](const std::string& base, int node) {
+    std::string n = name + "/" + base;
+    if (!used.insert(n).second) {
+      n = fmt::format("{}/{}[{}]", name, base, node);
+      used.insert(n);
+    }
+    return n;
+  };
   if (import_lights) {
-    for (Light& l : imported.lights) {
-      l.name = name + "/" + l.name;
+    for (size_t i = 0; i < imported.lights.size(); ++i) {
+      Light& l = imported.lights[i];
+      l.name = unique_name(l.name, model->lights[i].node);
       l.loc = name_loc;
       cx.claim_name(cx.light_names, l.name, name_loc, "light");
       cx.scene.lights.push_back(std::move(l));
     }
   }
-  for (GltfCameraImport& c : imported.cameras) {
-    cx.gltf_cameras.emplace(name + "/" + c.name, c.camera);
+  used.clear();
+  for (size_t i = 0; i < imported.cameras.size(); ++i) {
+    cx.gltf_cameras.emplace(unique_name(imported.cameras[i].name, model->cameras[i].node),
+                            imported.cameras[i].camera);
   }
 }
 

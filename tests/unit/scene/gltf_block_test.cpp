@@ -238,6 +238,15 @@ TEST(GltfBlock, CameraFromTheFile) {
   EXPECT_EQ(c.near_plane, 0.25f);
   EXPECT_EQ(c.far_plane, 50.0f);
 
+  // One camera on two nodes: the second use is told apart by its node.
+  std::ofstream(dir / "two.gltf")
+      << R"({"asset":{"version":"2.0"},"scenes":[{"nodes":[0,1]}],)"
+         R"("nodes":[{"camera":0,"translation":[0,0,5]},{"camera":0,"translation":[0,0,9]}],)"
+         R"("cameras":[{"name":"C","type":"perspective","perspective":{"yfov":0.5,"znear":1}}]})";
+  auto two = load("camera { gltf \"m/C[1]\" }\ngltf m \"two.gltf\" { }\n", dir.string() + "/");
+  ASSERT_TRUE(two->scene) << two->text();
+  EXPECT_EQ(two->scene->camera.position, vec3(0, 0, 9));
+
   auto typo =
       load("camera { gltf \"shot/Camra\" }\ngltf shot \"cam.gltf\" { }\n", dir.string() + "/");
   ASSERT_EQ(typo->errors().size(), 1u);
