@@ -5,6 +5,7 @@
 // a key wins). Also `camera { gltf "NAME/CAMERA" }`, resolved after every entry is built.
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <set>
 
@@ -143,6 +144,8 @@ void build_gltf(const ast::Entry& block, BuildContext& cx) {
   Appearance look;
   bool import_lights = true;
   std::vector<Override> overrides;
+  const ast::Entry* crease = nullptr;
+  const ast::Entry* light_scale = nullptr;
   EntryReader r(block, cx);
   for (const ast::Entry& e : r.entries()) {
     if (is_transform(e.key)) {
@@ -172,10 +175,12 @@ void build_gltf(const ast::Entry& block, BuildContext& cx) {
       set(val.string_value(*v, "node"), load.node);
       load.node_loc = v->loc;
     } else if (e.key == "crease") {
+      crease = &e;
       if (auto a = val.angle_deg(*v, "crease")) import.smooth_crease_deg = float(*a);
     } else if (e.key == "lights") {
       set(val.boolean(*v, "lights"), import_lights);
     } else if (e.key == "light_scale") {
+      light_scale = &e;
       if (auto s = val.positive(*v, "light_scale")) import.light_intensity_scale = float(*s);
     }
   }
@@ -186,6 +191,20 @@ void build_gltf(const ast::Entry& block, BuildContext& cx) {
   std::optional<io::GltfModel> model = io::load_gltf(path, load, path_loc, cx.diags);
   if (!model) return;
   GltfImport imported = import_gltf(*model, import, path_loc, cx.diags);
+  const bool any_without_normals =
+      std::any_of(model->geometries.begin(), model->geometries.end(),
+                  [](const io::GltfGeometry& g) { return g.normals.empty(); });
+  if (crease && !any_without_normals) {
+    cx.diags.warning(crease->loc,
+                     "\"crease\" has no effect: every primitive of this file has its own normals",
+                     "crease shapes the normals glint generates for primitives without NORMAL");
+  }
+  if (light_scale && (!import_lights || model->lights.empty())) {
+    cx.diags.warning(light_scale->loc,
+                     import_lights ? "\"light_scale\" has no effect: this file has no lights"
+                                   : "\"light_scale\" has no effect with `lights off`",
+                     "remove it");
+  }
 
   uint64_t triangles = 0;
   for (const Object& o : imported.objects) triangles += o.mesh->triangle_count();

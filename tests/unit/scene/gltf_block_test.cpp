@@ -214,6 +214,16 @@ TEST(GltfBlock, LampLightsArriveNamedAndScaled) {
   EXPECT_EQ(s.lights[1].diffuse, vec3(0.75f));
   EXPECT_EQ(s.lights[4].diffuse, vec3(1.0f, 0.6278365254402161f, 0.5012403726577759f) * 90.0f);
 
+  auto moved =
+      load("gltf lamp \"LightsPunctualLamp/LightsPunctualLamp.gltf\" { translate [1 0 0] }\n");
+  ASSERT_TRUE(moved->scene) << moved->text();
+  const vec3 p = moved->scene->lights[0].position;
+  EXPECT_NEAR(p.x, 1.04622355476021767, 1e-6);
+  EXPECT_NEAR(p.y, 0.9077973365783693, 1e-6);
+  EXPECT_NEAR(p.z, 0.006696629337966442, 1e-6);
+  EXPECT_EQ(moved->scene->lights[0].diffuse,
+            vec3(1.0f, 0.6318749785423279f, 0.23909975588321689f) * 15.0f);
+
   auto off = load("gltf lamp \"LightsPunctualLamp/LightsPunctualLamp.gltf\" { lights off }\n");
   ASSERT_TRUE(off->scene) << off->text();
   EXPECT_TRUE(off->scene->lights.empty());
