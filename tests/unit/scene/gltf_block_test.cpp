@@ -230,6 +230,25 @@ TEST(GltfBlock, LampLightsArriveNamedAndScaled) {
   EXPECT_FALSE(off->scene->objects.empty());
 }
 
+TEST(GltfBlock, OneLightOnTwoNodesGetsTwoNames) {
+  const fs::path dir = fs::temp_directory_path() / "glint_gltf_block_lights";
+  fs::create_directories(dir);
+  std::ofstream(dir / "two.gltf")
+      << R"({"asset":{"version":"2.0"},"extensionsUsed":["KHR_lights_punctual"],)"
+         R"("extensions":{"KHR_lights_punctual":{"lights":[{"name":"bulb","type":"point",)"
+         R"("color":[1,0.5,0.25],"intensity":2}]}},"scenes":[{"nodes":[0,1]}],)"
+         R"("nodes":[{"translation":[1,2,3],"extensions":{"KHR_lights_punctual":{"light":0}}},)"
+         R"({"translation":[-1,0,0],"extensions":{"KHR_lights_punctual":{"light":0}}}]})";
+  auto l = load("gltf m \"two.gltf\" { }\n", dir.string() + "/");
+  ASSERT_TRUE(l->scene) << l->text();
+  ASSERT_EQ(l->scene->lights.size(), 2u);
+  EXPECT_EQ(l->scene->lights[0].name, "m/bulb");
+  EXPECT_EQ(l->scene->lights[0].position, vec3(1, 2, 3));
+  EXPECT_EQ(l->scene->lights[0].diffuse, vec3(2, 1, 0.5f));
+  EXPECT_EQ(l->scene->lights[1].name, "m/bulb[1]");
+  EXPECT_EQ(l->scene->lights[1].position, vec3(-1, 0, 0));
+}
+
 TEST(GltfBlock, CameraFromTheFile) {
   const fs::path dir = fs::temp_directory_path() / "glint_gltf_block_camera";
   fs::create_directories(dir);
