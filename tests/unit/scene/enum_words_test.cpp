@@ -46,6 +46,11 @@ TEST(EnumWords, SchemaUsageListsTheTableWords) {
   EXPECT_EQ(key_in("object", "sphere_normals").usage,
             "sphere_normals " + words_of(kSphereNormalsWords));
   EXPECT_EQ(key_in("camera", "projection").usage, "projection " + words_of(kProjectionWords));
+  EXPECT_EQ(key_in("gltf", "shading").usage, "shading " + words_of(kShadingWords));
+  EXPECT_EQ(key_in("gltf", "cull").usage, "cull " + words_of(kCullWords));
+  const parse::KeySpec& over = key_in("gltf", "override");
+  EXPECT_EQ(over.child->find("shading")->usage, "shading " + words_of(kShadingWords));
+  EXPECT_EQ(over.child->find("cull")->usage, "cull " + words_of(kCullWords));
   EXPECT_EQ(key_in("", "light").usage, "light NAME " + words_of(kLightTypeWords) + " { ... }");
   const parse::KeySpec& mesh = key_in("object", "mesh");
   const parse::KeySpec* weighting = mesh.child->find("weighting");
