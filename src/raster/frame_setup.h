@@ -59,15 +59,22 @@ struct SampleGrid {
 };
 
 // E_i(X, Y) = a_i·X + b_i·Y + c_i for the edge from vertex i to i+1. A sample is covered iff all
-// three are >= 0: c carries the fill-rule bias, so the tie E == 0 counts only on a top or left
-// edge.
+// three are >= 0: c carries the fill-rule bias, so the tie E == 0 counts only on a left or
+// bottom edge.
 //
-// Fill rule (D3D's top-left, stated in buffer space with y down): a sample exactly on an edge
-// belongs to the triangle iff the edge is a *top* edge (horizontal, triangle below it) or a
-// *left* edge (not horizontal, triangle to its right). With the inside-positive winding, an
-// edge going up (dy < 0) is a left edge and one going right on a horizontal (dy == 0, dx > 0) is
-// a top edge. Two triangles sharing an edge see it with opposite directions, so exactly one
-// of them owns a sample on it.
+// Fill rule (llvmpipe's, into a framebuffer object; stated in buffer space with y down): a
+// sample exactly on an edge belongs to the triangle iff the edge is a *left* edge (not
+// horizontal, triangle to its right) or a *bottom* edge (horizontal, triangle above it).
+// llvmpipe applies D3D's top-left rule to its own rows, and in an FBO its row 0 is GL's bottom
+// row (st_atom_rasterizer.c sets bottom_edge_rule only for window-system buffers), so its
+// "top" is glint's bottom. With the inside-positive winding an edge going up (dy < 0) is a
+// left edge and one going left on a horizontal (dy == 0, dx < 0) is a bottom edge. Two
+// triangles sharing an edge see it with opposite directions, so exactly one of them owns a
+// sample on it.
+inline constexpr bool owns_edge_ties(int64_t dx, int64_t dy) {
+  return dy < 0 || (dy == 0 && dx < 0);
+}
+
 struct Edges {
   int64_t a[3], b[3], c[3];
 };
@@ -78,10 +85,9 @@ inline Edges make_edges(const TriSetup& t) {
     const int j = i == 2 ? 0 : i + 1;
     const int64_t dx = int64_t(t.x[j]) - t.x[i];
     const int64_t dy = int64_t(t.y[j]) - t.y[i];
-    const bool top_left = dy < 0 || (dy == 0 && dx > 0);
     e.a[i] = -dy;
     e.b[i] = dx;
-    e.c[i] = dy * t.x[i] - dx * t.y[i] - (top_left ? 0 : 1);
+    e.c[i] = dy * t.x[i] - dx * t.y[i] - (owns_edge_ties(dx, dy) ? 0 : 1);
   }
   return e;
 }

@@ -140,10 +140,9 @@ void scan_small(const TriSetup& tri, const SampleGrid& g, const Target& t, int x
   for (int i = 0; i < 3; ++i) {
     const int j = i == 2 ? 0 : i + 1;
     const int32_t dx = tri.x[j] - tri.x[i], dy = tri.y[j] - tri.y[i];
-    const bool top_left = dy < 0 || (dy == 0 && dx > 0);  // as make_edges()
     a[i] = -dy * kSubpixelScale;
     b_step[i] = dx * kSubpixelScale;
-    e_row[i] = -dy * (X0 - tri.x[i]) + dx * (Y0 - tri.y[i]) - (top_left ? 0 : 1);
+    e_row[i] = -dy * (X0 - tri.x[i]) + dx * (Y0 - tri.y[i]) - (owns_edge_ties(dx, dy) ? 0 : 1);
     for (int s = 0; s < S; ++s) so[i][s] = -dy * g.ox[s] + dx * g.oy[s];
   }
   const uint32_t id = tri.id;
@@ -186,8 +185,8 @@ void scan_small_sse(const TriSetup& tri, const SampleGrid& g, const Target& t, i
   for (int i = 0; i < 3; ++i) {
     const int j = i == 2 ? 0 : i + 1;
     const int32_t dx = tri.x[j] - tri.x[i], dy = tri.y[j] - tri.y[i];
-    const bool top_left = dy < 0 || (dy == 0 && dx > 0);  // as make_edges()
-    const int32_t e0 = -dy * (X0 - tri.x[i]) + dx * (Y0 - tri.y[i]) - (top_left ? 0 : 1);
+    const int32_t e0 =
+        -dy * (X0 - tri.x[i]) + dx * (Y0 - tri.y[i]) - (owns_edge_ties(dx, dy) ? 0 : 1);
     const int32_t step = -dy * kSubpixelScale;
     e[i] = _mm_setr_epi32(e0, e0 + step, e0 + 2 * step, e0 + 3 * step);
     row_step[i] = _mm_set1_epi32(dx * kSubpixelScale);

@@ -66,14 +66,19 @@ int32_t round_to_int(float v) {
 
 // Viewport transform and snap. Callers guarantee w > 0 and |x|, |y| <= kGuardBandNdc·w.
 // Buffer y is height - window y, subtracted after snapping so that it stays exact.
-WinVertex to_window(const vec4& v, float width, float height, int32_t height_fixed) {
-  // The same float operations, in the same order, as Gallium's draw module (multiply by 1/w,
-  // then scale and translate): OpenGL on llvmpipe then snaps every vertex to the same
-  // sub-pixel position, so both renderers resolve edge ties identically.
+//
+// The float operations are Gallium's draw module's, so that OpenGL on llvmpipe snaps every
+// vertex to the same sub-pixel position and both renderers resolve edge ties alike: multiply
+// by 1/w, then scale and translate. A vertex from the vertex shader goes through draw_llvm.c's
+// generate_viewport, whose scale-and-translate is llvm.fmuladd, fused on any x86-64 CPU with
+// FMA (`fused`); a vertex made by clipping goes through draw_pipe_clip.c's C code, unfused.
+// Fusing moved a snapped vertex often enough to flip 19 pixels of the 1M-triangle bench_flat.
+WinVertex to_window(const vec4& v, float width, float height, int32_t height_fixed, bool fused) {
   const float inv_w = 1.0f / v.w;
   const float half_w = 0.5f * width, half_h = 0.5f * height;
-  const float xw = v.x * inv_w * half_w + half_w;
-  const float yw = v.y * inv_w * half_h + half_h;
+  const float xn = v.x * inv_w, yn = v.y * inv_w;
+  const float xw = fused ? std::fma(xn, half_w, half_w) : xn * half_w + half_w;
+  const float yw = fused ? std::fma(yn, half_h, half_h) : yn * half_h + half_h;
   WinVertex r;
   r.x = round_to_int(xw * float(kSubpixelScale));
   r.y = height_fixed - round_to_int(yw * float(kSubpixelScale));
@@ -249,7 +254,7 @@ FrameSetupPtr setup(const RasterInput& in, FrameSetupPtr reuse) {
                         if (oc & kClipAll) {
                           verts[i] = WinVertex{0, 0, 0.0f, oc};
                         } else {
-                          verts[i] = to_window(v, ctx.width, ctx.height, ctx.height_fixed);
+                          verts[i] = to_window(v, ctx.width, ctx.height, ctx.height_fixed, true);
                           verts[i].outcode = oc;
                         }
                       }
@@ -304,7 +309,9 @@ FrameSetupPtr setup(const RasterInput& in, FrameSetupPtr reuse) {
       bool ok = n >= 3;
       for (int i = 0; i < n && ok; ++i) {
         ok = poly[i].w > 0.0f;
-        if (ok) w[i] = to_window(poly[i], ctx.width, ctx.height, ctx.height_fixed);
+        // A polygon vertex that is an input vertex keeps the vertex shader's rounding.
+        const bool original = poly[i] == tri[0] || poly[i] == tri[1] || poly[i] == tri[2];
+        if (ok) w[i] = to_window(poly[i], ctx.width, ctx.height, ctx.height_fixed, original);
       }
       if (!ok) continue;
       for (int i = 1; i + 1 < n; ++i) setup_triangle(w[0], w[i], w[i + 1], id, dc.cull, ctx, tris);

@@ -7,6 +7,7 @@
 
 #include "glint/core/error.h"
 #include "glint/render/camera.h"
+#include "render/transform.h"
 
 namespace glint::render {
 namespace {
@@ -88,7 +89,7 @@ void run_vertex_stage(const Scene& scene, VisibleFrame& frame) {
                         for (size_t v = br.begin(); v < br.end(); ++v) {
                           const vec4 p(mesh.positions[v], 1.0f);
                           const size_t g = r.first_vertex + v;
-                          frame.clip[g] = mvp * p;
+                          frame.clip[g] = transform_left_to_right(mvp, p);
                           frame.eye_position[g] = vec3(mv * p);
                           frame.eye_normal[g] =
                               apply_policy(normal_matrix * mesh.normals[v], o.normals, rescale);

@@ -49,9 +49,9 @@ TEST(Binning, SquareOnTileBoundaries) {
   }
 }
 
-// A one-pixel square around a tile corner whose corners sit on pixel centres: its top-left
-// centre (63.5, 63.5) is in, the other three are on its right or bottom edges. Binned into
-// the four tiles its box touches; drawn in one.
+// A one-pixel square around a tile corner whose corners sit on pixel centres: its bottom-left
+// centre (63.5, 64.5) is in, the other three are on its right or top edges. Binned into the
+// four tiles its box touches; drawn in one.
 TEST(Binning, PixelAtATileCorner) {
   const int w = 128, h = 128;
   Mesh m;
@@ -62,7 +62,7 @@ TEST(Binning, PixelAtATileCorner) {
   const VisibilityBuffer v = test::render(m.input(w, h, 1));
   std::vector<std::pair<int, int>> all = test::covered_pixels(v, 0);
   for (const auto& p : test::covered_pixels(v, 1)) all.push_back(p);
-  EXPECT_EQ(all, (std::vector<std::pair<int, int>>{{63, 63}}));
+  EXPECT_EQ(all, (std::vector<std::pair<int, int>>{{63, 64}}));
 }
 
 // A large triangle over a 10×8-tile frame covers exactly the analytic set of pixels, and a

@@ -1,5 +1,5 @@
-// Coverage and the top-left fill rule: shared edges drawn exactly once, edges on sample
-// positions, slivers and sub-pixel triangles.
+// Coverage and the bottom-left fill rule (llvmpipe's into an FBO, frame_setup.h): shared edges
+// drawn exactly once, edges on sample positions, slivers and sub-pixel triangles.
 #include <cmath>
 #include <numbers>
 #include <random>
@@ -99,7 +99,7 @@ TEST_P(SamplesTest, MeshCoversEverySampleExactlyOnce) {
 INSTANTIATE_TEST_SUITE_P(Samples, SamplesTest, testing::Values(1, 4, 16));
 
 // A square with its edges through pixel centres, split along its diagonal (which also passes
-// through pixel centres). Left and top edges are in, right and bottom edges out; the diagonal
+// through pixel centres). Left and bottom edges are in, right and top edges out; the diagonal
 // belongs to the triangle on its right (for which it is a left edge).
 TEST(FillRule, SquareOnPixelCentres) {
   const int w = 16, h = 16;
@@ -112,13 +112,13 @@ TEST(FillRule, SquareOnPixelCentres) {
     const uint32_t lower = flip ? m.add_triangle(tl, bl, br) : m.add_triangle(tl, br, bl);
     const VisibilityBuffer v = test::render(m.input(w, h, 1));
     PixelSet want_upper, want_lower;
-    for (const auto& [x, y] : rect(2, 2, 5, 5)) (x >= y ? want_upper : want_lower).insert({x, y});
+    for (const auto& [x, y] : rect(2, 3, 5, 6)) (x >= y ? want_upper : want_lower).insert({x, y});
     EXPECT_EQ(as_set(test::covered_pixels(v, upper)), want_upper) << flip;
     EXPECT_EQ(as_set(test::covered_pixels(v, lower)), want_lower) << flip;
   }
 }
 
-// Shared horizontal edge on a row of centres: it belongs to the triangle below (its top edge);
+// Shared horizontal edge on a row of centres: it belongs to the triangle above (its bottom edge);
 // shared vertical edge on a column of centres: to the triangle on the right (its left edge).
 TEST(FillRule, SharedHorizontalAndVerticalEdges) {
   const int w = 16, h = 16;
@@ -131,10 +131,12 @@ TEST(FillRule, SharedHorizontalAndVerticalEdges) {
         m.add_triangle(at_pixel(1.0f, 4.5f, 0.5f, w, h), at_pixel(12.0f, 4.5f, 0.5f, w, h),
                        at_pixel(1.0f, 7.8f, 0.5f, w, h));
     const VisibilityBuffer v = test::render(m.input(w, h, 1));
-    for (int x = 1; x < 12; ++x) EXPECT_EQ(v.ids[v.index(x, 4, 0)] & kTriangleIdMask, below) << x;
-    // Row 3 meets the upper triangle's slanted edge at x = 8.67.
+    for (int x = 1; x < 12; ++x) EXPECT_EQ(v.ids[v.index(x, 4, 0)] & kTriangleIdMask, above) << x;
+    // Rows 3 and 5 meet the slanted edges at x = 8.67.
     for (int x = 1; x < 9; ++x) EXPECT_EQ(v.ids[v.index(x, 3, 0)] & kTriangleIdMask, above) << x;
+    for (int x = 1; x < 9; ++x) EXPECT_EQ(v.ids[v.index(x, 5, 0)] & kTriangleIdMask, below) << x;
     EXPECT_EQ(v.ids[v.index(9, 3, 0)], kEmptySample);
+    EXPECT_EQ(v.ids[v.index(9, 5, 0)], kEmptySample);
     const std::vector<int> hits = test::hits_per_sample(m, w, h, 1);
     for (int c : hits) EXPECT_LE(c, 1);
   }
@@ -156,18 +158,19 @@ TEST(FillRule, SharedHorizontalAndVerticalEdges) {
   }
 }
 
-// A sliver whose top edge runs along a row of centres takes the whole row; the mirrored sliver,
-// whose bottom edge runs there, takes nothing.
+// A sliver whose bottom edge runs along a row of centres takes the whole row; the mirrored
+// sliver, whose top edge runs there, takes nothing.
 TEST(FillRule, SliverOnARowOfCentres) {
   const int w = 16, h = 16;
   Mesh top;
   top.add_triangle(at_pixel(0.0f, 4.5f, 0.5f, w, h), at_pixel(16.0f, 4.5f, 0.5f, w, h),
                    at_pixel(16.0f, 4.6f, 0.5f, w, h));
-  EXPECT_EQ(as_set(test::covered_pixels(test::render(top.input(w, h, 1)), 0)), rect(0, 4, 15, 4));
+  EXPECT_TRUE(test::covered_pixels(test::render(top.input(w, h, 1)), 0).empty());
   Mesh bottom;
   bottom.add_triangle(at_pixel(0.0f, 4.5f, 0.5f, w, h), at_pixel(16.0f, 4.4f, 0.5f, w, h),
                       at_pixel(16.0f, 4.5f, 0.5f, w, h));
-  EXPECT_TRUE(test::covered_pixels(test::render(bottom.input(w, h, 1)), 0).empty());
+  EXPECT_EQ(as_set(test::covered_pixels(test::render(bottom.input(w, h, 1)), 0)),
+            rect(0, 4, 15, 4));
   // Same for a column: a left edge on it takes the column, a right edge does not.
   Mesh left;
   left.add_triangle(at_pixel(7.5f, 0.0f, 0.5f, w, h), at_pixel(7.6f, 16.0f, 0.5f, w, h),
