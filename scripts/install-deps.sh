@@ -12,6 +12,8 @@ packages=(
   libosmesa6-dev nlohmann-json3-dev
   # fonts for labelled contact sheets
   fonts-dejavu-core
+  # libFuzzer targets (tests/fuzz, scripts/fuzz.sh): clang 14 and its fuzzer/sanitizer runtimes
+  clang-14 libclang-rt-14-dev
 )
 
 missing=()

@@ -16,7 +16,7 @@ foreach(dir ${unit_dirs})
       target_compile_definitions(test_${module} PRIVATE
         GLINT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
         GLINT_BINARY_DIR="${PROJECT_BINARY_DIR}"
-        GLINT_SHARED_DIR="${PROJECT_SOURCE_DIR}/../shared"
+        GLINT_SHARED_DIR="${GLINT_SHARED_DIR}"
         GLINT_EXE="$<TARGET_FILE:glint>"
         GLINT_GLREF_EXE="$<IF:$<BOOL:${GLINT_HAVE_GLREF}>,${PROJECT_BINARY_DIR}/glref/glref,>")
       add_dependencies(test_${module} glint)
@@ -26,5 +26,37 @@ foreach(dir ${unit_dirs})
       gtest_discover_tests(test_${module} TEST_PREFIX "${module}." DISCOVERY_TIMEOUT 60
                            PROPERTIES LABELS ${module})
     endif()
+  endif()
+endforeach()
+
+# Fuzz targets (tests/fuzz/<target>_fuzz.cpp, each an LLVMFuzzerTestOneInput over one input
+# kind). In every build a replayer links each target with a small main and ctest runs it over
+# tests/fuzz/regressions/<target>/ (inputs the fuzzer once failed on) and tests/fuzz/seeds/
+# <target>/ (hand-written edge inputs, also seeds). With GLINT_FUZZ (a
+# separate clang-14 build dir, scripts/fuzz.sh) each target is also a libFuzzer binary, and
+# every glint library is built with the fuzzer's coverage and ASan+UBSan.
+# glTF: add `gltf` to the list once include/glint/io/gltf.h lands (tests/fuzz/gltf_fuzz.cpp,
+# seeded from the glTF models, regressions in tests/fuzz/regressions/gltf/).
+set(GLINT_FUZZ_TARGETS scene expression)
+option(GLINT_FUZZ "Build the libFuzzer targets (needs CMAKE_CXX_COMPILER=clang++-14)" OFF)
+if(GLINT_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "GLINT_FUZZ needs clang (configure with CMAKE_CXX_COMPILER=clang++-14)")
+  endif()
+  target_compile_options(glint_warnings INTERFACE -fsanitize=fuzzer-no-link,address,undefined
+                         -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g)
+  target_link_options(glint_warnings INTERFACE -fsanitize=address,undefined)
+endif()
+foreach(target ${GLINT_FUZZ_TARGETS})
+  add_executable(fuzz_replay_${target} fuzz/${target}_fuzz.cpp fuzz/replay_main.cpp)
+  target_link_libraries(fuzz_replay_${target} PRIVATE glint_scene)
+  add_test(NAME fuzz.${target}.regressions
+           COMMAND fuzz_replay_${target} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/regressions/${target}
+                   ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/seeds/${target})
+  set_tests_properties(fuzz.${target}.regressions PROPERTIES LABELS fuzz TIMEOUT 120)
+  if(GLINT_FUZZ)
+    add_executable(fuzz_${target} fuzz/${target}_fuzz.cpp)
+    target_link_libraries(fuzz_${target} PRIVATE glint_scene)
+    target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
   endif()
 endforeach()
