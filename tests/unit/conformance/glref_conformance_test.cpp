@@ -2,15 +2,23 @@
 // ../shared/tools/glref: every glref scene and glint's own scenes in tests/conformance/ are
 // rendered by both at 1 sample per pixel and compared as 8-bit values (OIIO's quantisation
 // rule on the linear float output, no view transform, as glref writes its PNG).
-// Requirement: within 1/255 on at least 99.9% of pixels, and within 2/255 everywhere except
-// silhouette pixels: a pixel whose 3×3 neighbourhood sees more than one object, the background,
-// or both a front- and a back-facing surface (the silhouette in npr.md's sense: where front
-// and back faces meet; without culling the rim's back faces compete in depth with the front
-// ones). Found from a glint render with one flat colour per object and facing.
-// Also excluded from the 2/255 bound, and counted: edge ties, pixels whose centre lies within
-// kTieDistance of an edge of the triangle glint sees there. llvmpipe transforms vertices with
-// fused multiply-adds, so its snapped vertices can differ by one 1/256-pixel step; a centre
-// that close to an edge may then fall to the neighbouring triangle, which flat shading shows.
+//
+// Requirement, on a CPU with FMA (llvmpipe JIT-compiles for the host, and the fused viewport
+// transform it then uses decides which sub-pixel a vertex snaps to; glint fuses the same
+// operations, raster/setup.cpp): every pixel within 1/255 and within 2/255, except the few
+// pixels each case lists in max_over1 / max_over2, each explained there. glint follows
+// llvmpipe's fill rule, snapping and transform order (SPEC 12, "Rasterization"), so an edge
+// pixel is no longer an excuse.
+// On a CPU without FMA the looser bound of before holds: within 1/255 on at least 99.9% of
+// pixels, within 2/255 everywhere except silhouette pixels and edge ties (below).
+//
+// Silhouette pixels: a pixel whose 3×3 neighbourhood sees more than one object, the
+// background, or both a front- and a back-facing surface (the silhouette in npr.md's sense:
+// where front and back faces meet; without culling the rim's back faces compete in depth with
+// the front ones). Found from a glint render with one flat colour per object and facing.
+// Edge ties: pixels whose centre lies within kTieDistance of an edge of the triangle glint
+// sees there; one 1/256-pixel step of a snapped vertex may hand such a centre to the
+// neighbouring triangle, which flat shading shows.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -36,6 +44,8 @@ struct Case {
   const char* name;     // tests/conformance/glint/<name>.glint
   const char* json;     // the glref scene
   const char* shading;  // glref --shading override, or nullptr
+  // Pixels allowed over 1/255 and over 2/255 (anywhere, silhouettes included) on an FMA CPU.
+  size_t max_over1 = 0, max_over2 = 0;
 };
 
 const std::string kGlrefScenes = std::string(GLINT_SHARED_DIR) + "/tools/glref/scenes/";
@@ -53,14 +63,48 @@ std::vector<Case> cases() {
       {"spot_phong-r", "spot.json", "phong-r"},
       {"lights8", "lights8.json", nullptr},
       {"bench", "bench.json", nullptr},
-      {"bench_flat", "bench_flat.json", nullptr},
+      // 3 silhouette pixels of 2.07M (of 1M triangles, the rims' back faces in depth ties
+      // with the front ones; flat shading shows which won), plus 2 within 1/255-2/255 there.
+      {"bench_flat", "bench_flat.json", nullptr, 5, 3},
       {"bench_phong", "bench_phong.json", nullptr},
       {"two_sided", "two_sided.json", nullptr},
       {"nonuniform_scale", "nonuniform_scale.json", nullptr},
       {"attenuation", "attenuation.json", nullptr},
       {"many_lights", "many_lights.json", nullptr},
       {"hdr_flat", "hdr_flat.json", nullptr},
+      // Edge scenes written for the fill rule and the vertex transform (small triangles at odd
+      // angles, slivers, grids with every vertex on a pixel centre, clipping, culling).
+      {"edges_grid_ortho", "edges_grid_ortho.json", nullptr},
+      {"edges_grid_ortho_turned", "edges_grid_ortho_turned.json", nullptr},
+      {"edges_ortho_wide", "edges_ortho_wide.json", nullptr},
+      {"edges_cube_ortho", "edges_cube_ortho.json", nullptr},
+      {"edges_cube_ortho_phong", "edges_cube_ortho.json", "phong"},
+      {"edges_grid_persp", "edges_grid_persp.json", nullptr},
+      {"edges_grid_persp_gouraud", "edges_grid_persp.json", "gouraud"},
+      // 3 edge ties (centres within 2/256 pixel of a sliver's edge) on the grazing grid, whose
+      // near rows are clipped; not explained further (llvmpipe's clipper may keep a vertex that
+      // glint's guard-band clip makes anew, or the reverse).
+      {"edges_slivers", "edges_slivers.json", nullptr, 3, 3},
+      {"edges_slivers_gouraud", "edges_slivers.json", "gouraud"},
+      {"edges_tiny", "edges_tiny.json", nullptr},
+      {"edges_tiny_phong", "edges_tiny.json", "phong"},
+      {"edges_odd_cubes", "edges_odd_cubes.json", nullptr},
+      {"edges_odd_cubes_gouraud", "edges_odd_cubes.json", "gouraud"},
+      {"edges_odd_cubes_phong-r", "edges_odd_cubes.json", "phong-r"},
+      {"edges_clipped", "edges_clipped.json", nullptr},
+      {"edges_clipped_gouraud", "edges_clipped.json", "gouraud"},
+      {"edges_odd_size", "edges_odd_size.json", nullptr},
+      {"edges_odd_size_phong", "edges_odd_size.json", "phong"},
   };
+}
+
+// llvmpipe fuses its viewport multiply-add only where the CPU has FMA.
+bool host_has_fma() {
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+  return __builtin_cpu_supports("fma");
+#else
+  return false;
+#endif
 }
 
 // Two sub-pixel steps (1/256 pixel each).
@@ -167,7 +211,7 @@ TEST_P(GlrefConformance, MatchesOpenGL) {
       }
     return false;
   };
-  size_t within1 = 0, within2_interior = 0, interior = 0, worst_interior = 0, ties = 0;
+  size_t within1 = 0, over2 = 0, within2_interior = 0, interior = 0, worst_interior = 0, ties = 0;
   int worst = 0;
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x) {
@@ -176,6 +220,7 @@ TEST_P(GlrefConformance, MatchesOpenGL) {
         d = std::max(d, std::abs(quantize(img.pixel(x, y)[k]) - quantize(ref.pixel(x, y)[k])));
       worst = std::max(worst, d);
       within1 += d <= 1;
+      over2 += d > 2;
       if (!silhouette(x, y) && d > 2 && edge_tie(*result.visible, x, y)) {
         ++ties;
       } else if (!silhouette(x, y)) {
@@ -188,12 +233,21 @@ TEST_P(GlrefConformance, MatchesOpenGL) {
   const double pct1 = 100.0 * double(within1) / total;
   std::printf(
       "[conformance] %-18s within 1/255: %8.4f%% of %zu px; non-silhouette within "
-      "2/255: %zu of %zu; max diff %d (non-silhouette %zu); edge ties over 2/255: %zu\n",
-      c.name, pct1, size_t(total), within2_interior, interior, worst, worst_interior, ties);
+      "2/255: %zu of %zu; max diff %d (non-silhouette %zu); edge ties over 2/255: %zu; "
+      "over 1/255: %zu, over 2/255: %zu\n",
+      c.name, pct1, size_t(total), within2_interior, interior, worst, worst_interior, ties,
+      size_t(total) - within1, over2);
   RecordProperty("within1_percent", std::to_string(pct1));
+  RecordProperty("over1", std::to_string(size_t(total) - within1));
+  RecordProperty("over2", std::to_string(over2));
   EXPECT_GE(pct1, 99.9);
   EXPECT_EQ(within2_interior, interior);
-  EXPECT_LE(double(ties), 1e-5 * total) << "edge ties are rare or they are not ties";
+  EXPECT_LE(double(ties), std::max(1e-5 * total, double(c.max_over2)))
+      << "edge ties are rare or they are not ties";
+  if (host_has_fma()) {
+    EXPECT_LE(size_t(total) - within1, c.max_over1) << "pixels over 1/255";
+    EXPECT_LE(over2, c.max_over2) << "pixels over 2/255";
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenes, GlrefConformance, ::testing::ValuesIn(cases()),
