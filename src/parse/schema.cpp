@@ -46,12 +46,21 @@ constexpr std::array kLightKeys{
 };
 constexpr BlockSchema kLight{"light", kLightKeys};
 
-#define GLINT_MATERIAL_KEYS                                                \
-  KeySpec{"ambient", 1, none, nullptr, "ambient [R G B]"},                 \
-      KeySpec{"diffuse", 1, none, nullptr, "diffuse [R G B]"},             \
-      KeySpec{"specular", 1, none, nullptr, "specular [R G B]"},           \
-      KeySpec{"emission", 1, none, nullptr, "emission [R G B]"}, KeySpec { \
-    "shininess", 1, none, nullptr, "shininess NUMBER | [R G B]"            \
+#define GLINT_MATERIAL_KEYS                                                    \
+  KeySpec{"ambient", 1, none, nullptr, "ambient [R G B]"},                     \
+      KeySpec{"diffuse", 1, none, nullptr, "diffuse [R G B]"},                 \
+      KeySpec{"specular", 1, none, nullptr, "specular [R G B]"},               \
+      KeySpec{"emission", 1, none, nullptr, "emission [R G B]"},               \
+      KeySpec{"shininess", 1, none, nullptr, "shininess NUMBER | [R G B]"},    \
+      KeySpec{"warm", 1, none, nullptr, "warm [R G B]"},                       \
+      KeySpec{"cool", 1, none, nullptr, "cool [R G B]"},                       \
+      KeySpec{"k_blue", 1, none, nullptr, "k_blue NUMBER"},                    \
+      KeySpec{"k_yellow", 1, none, nullptr, "k_yellow NUMBER"},                \
+      KeySpec{"alpha", 1, none, nullptr, "alpha NUMBER"},                      \
+      KeySpec{"beta", 1, none, nullptr, "beta NUMBER"},                        \
+      KeySpec{"bands", 1, none, nullptr, "bands N"},                           \
+      KeySpec{"thresholds", 1, none, nullptr, "thresholds [T ...]"}, KeySpec { \
+    "palette", 1, none, nullptr, "palette [[R G B] ...]"                       \
   }
 
 constexpr std::array kBackMaterialKeys{GLINT_MATERIAL_KEYS};
@@ -81,6 +90,16 @@ constexpr std::array kMeshKeys{
 };
 constexpr BlockSchema kMesh{"mesh", kMeshKeys};
 
+constexpr std::array kLinesKeys{
+    KeySpec{"silhouette", 1, none, nullptr, "silhouette on|off"},
+    KeySpec{"crease", 1, none, nullptr, "crease ANGLE|off"},
+    KeySpec{"boundary", 1, none, nullptr, "boundary on|off"},
+    KeySpec{"width", 1, none, nullptr, "width PIXELS"},
+    KeySpec{"color", 1, none, nullptr, "color [R G B]"},
+    KeySpec{"outline", 1, none, nullptr, "outline on|off"},
+};
+constexpr BlockSchema kLines{"lines", kLinesKeys};
+
 constexpr std::array kObjectKeys{
     KeySpec{"icosphere", 1, none, nullptr, "icosphere SUBDIV"},
     KeySpec{"sphere_normals", 1, none, nullptr, "sphere_normals averaged|exact"},
@@ -99,9 +118,11 @@ constexpr std::array kObjectKeys{
     KeySpec{"scale", 1, none, nullptr, "scale S | [SX SY SZ]", true},
     KeySpec{"matrix", 1, none, nullptr, "matrix [16 numbers, column-major]", true},
     KeySpec{"material", 1, instead, &kMaterial, "material NAME | material { ... }"},
-    KeySpec{"shading", 1, none, nullptr, "shading flat|flat_provoking|gouraud|phong|blinn_phong"},
+    KeySpec{"shading", 1, none, nullptr,
+            "shading flat|flat_provoking|gouraud|phong|blinn_phong|gooch|cel"},
     KeySpec{"cull", 1, none, nullptr, "cull none|back|front"},
     KeySpec{"normals", 1, none, nullptr, "normals normalize|rescale|none"},
+    KeySpec{"lines", 0, required, &kLines, "lines { ... }"},
 };
 constexpr BlockSchema kObject{"object", kObjectKeys};
 
@@ -126,6 +147,7 @@ constexpr std::array kRootKeys{
     KeySpec{"material", 1, required, &kMaterial, "material NAME { ... }", true},
     KeySpec{"object", 1, required, &kObject, "object NAME { ... }", true},
     KeySpec{"output", 0, required, &kOutput, "output { ... }"},
+    KeySpec{"lines", 0, required, &kLines, "lines { ... }"},
 };
 constexpr BlockSchema kRoot{"top level", kRootKeys};
 

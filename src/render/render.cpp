@@ -14,6 +14,7 @@
 
 #include "glint/core/error.h"
 #include "glint/raster/raster.h"
+#include "render/lines_pass.h"
 #include "render/shading_pass.h"
 #include "render/vertex_stage.h"
 #include "render/visible_frame.h"
@@ -158,6 +159,7 @@ VisibleView visible_view(const VisibleFrame& f, ViewStorage& store) {
   v.samples = f.visibility.samples;
   v.ids = {f.visibility.ids.data(), f.visibility.ids.size()};
   v.depth = {f.visibility.depth.data(), f.visibility.depth.size()};
+  v.visibility = &f.visibility;
   const size_t nt = f.triangle_object.size();
   store.face_normals.resize(nt);
   tbb::parallel_for(tbb::blocked_range<size_t>(0, nt, kFaceNormalGrain),
@@ -189,9 +191,12 @@ VisibleView visible_view(const VisibleFrame& f, ViewStorage& store) {
 // post: after the tile pass's barrier (tile_pass returns when every tile is done).
 void post_passes(const Scene& scene, const RenderOptions& options, const VisibleFrame& frame,
                  FloatImage& image) {
-  if (options.post_passes.empty()) return;
+  const bool lines = scene_has_lines(scene);
+  if (options.post_passes.empty() && !lines) return;
   ViewStorage store;
   const VisibleView view = visible_view(frame, store);
+  // The scene's own edge lines first: the caller's passes see the image a plain render gives.
+  if (lines) LinesPass().run(scene, view, image);
   for (const auto& pass : options.post_passes) pass->run(scene, view, image);
 }
 

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <memory>
+#include <span>
 #include <string>
 
 #include "glint/geom/mesh.h"
@@ -24,6 +25,15 @@ void build_output(const ast::Entry& block, BuildContext& cx);
 
 // The material of a `material NAME { ... }` or inline `material { ... }` block.
 MaterialDef material_block(const ast::Entry& block, const std::string& name, BuildContext& cx);
+// A located no-effect warning at each key of `def` read only by a shading model that none of
+// `shadings` (the models of the objects using it) is; `users` ends the message.
+void report_model_keys(const MaterialDef& def, std::span<const ShadingModel> shadings,
+                       std::string_view users, BuildContext& cx);
+// The keys of a `lines { ... }` block (top level or object).
+LineKeys lines_block(const ast::Entry& block, BuildContext& cx);
+// Gives every object its LineSettings (its own keys over the top-level default) and, when it
+// draws mesh edges, the adjacency of its mesh (built once per mesh).
+void resolve_lines(BuildContext& cx);
 // Gives each object its `material NAME`, once every named material is known.
 void resolve_materials(BuildContext& cx);
 // A warning at each `back` material when the light model is one-sided (it is never used).

@@ -56,6 +56,8 @@ void top_level(const ast::Entry& e, EntryReader& r, BuildContext& cx) {
     build_object(e, cx);
   } else if (e.key == "output") {
     build_output(e, cx);
+  } else if (e.key == "lines") {
+    cx.default_lines = lines_block(e, cx);
   } else {
     // The parser's schema and this switch list the same keys; a new key must reach both.
     cx.diags.error(e.loc, fmt::format("internal: key \"{}\" has no builder", e.key));
@@ -72,6 +74,7 @@ std::optional<Scene> build(const ast::Document& doc, const LoadOptions& options,
   for (const ast::Entry& e : root.entries()) top_level(e, root, cx);
   root.finish();
   resolve_materials(cx);
+  resolve_lines(cx);
   // After an error a parameter may look unused only because its use was misspelled
   // (undefined_param) or its line was rejected: the warning would point the wrong way.
   if (!diags.has_errors()) cx.params.report_unused();

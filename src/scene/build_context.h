@@ -12,6 +12,7 @@
 
 #include "glint/core/diagnostic.h"
 #include "glint/core/source_manager.h"
+#include "glint/geom/adjacency.h"
 #include "glint/geom/mesh.h"
 #include "glint/parse/ast.h"
 #include "glint/scene/build.h"
@@ -21,11 +22,29 @@
 
 namespace glint::scene {
 
+// A material key that only one shading model reads (warm: gooch, bands: cel), for the
+// located no-effect warning when no object using the material has that model.
+struct ModelKey {
+  std::string key;
+  FileLoc loc;
+  ShadingModel model;
+};
+
 struct MaterialDef {
   Material front;
+  std::vector<ModelKey> model_keys;  // of the front and the back material
   std::optional<Material> back;
   FileLoc loc;
   FileLoc back_loc = kNoLoc;  // of the `back` key, when there is one
+};
+
+// The keys of one `lines { ... }` block; unset keys take the scene default's, then
+// LineSettings' defaults.
+struct LineKeys {
+  std::optional<bool> silhouette, boundary, outline;
+  std::optional<std::optional<float>> crease_deg;  // set to nullopt by `crease off`
+  std::optional<float> width;
+  std::optional<vec3> color;
 };
 
 // `material NAME` on an object, resolved once every named material is known.
@@ -67,6 +86,10 @@ struct BuildContext {
   std::map<std::string, MaterialDef> materials;
   std::vector<PendingMaterial> pending;
   std::vector<FileLoc> back_materials;  // every `back` key, for the one-sided warning
+  // The top-level `lines { ... }`: the default of every object (object keys override it).
+  std::optional<LineKeys> default_lines;
+  std::map<size_t, LineKeys> object_lines;  // by index into Scene::objects
+  std::map<const geom::Mesh*, std::shared_ptr<const geom::Adjacency>> adjacencies;
   std::map<std::string, std::shared_ptr<const geom::Mesh>> meshes;
   uint64_t frame_triangles = 0;
   bool reported_frame_budget = false;

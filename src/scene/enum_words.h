@@ -35,14 +35,16 @@ constexpr std::string_view word_of(const EnumTable<E, N>& table, E value) {
   return {};
 }
 
-inline constexpr EnumTable<ShadingModel, 5> kShadingWords{
+inline constexpr EnumTable<ShadingModel, 7> kShadingWords{
     "shading",
     "shading model",
     {{{"flat", ShadingModel::flat},
       {"flat_provoking", ShadingModel::flat_provoking},
       {"gouraud", ShadingModel::gouraud},
       {"phong", ShadingModel::phong},
-      {"blinn_phong", ShadingModel::blinn_phong}}}};
+      {"blinn_phong", ShadingModel::blinn_phong},
+      {"gooch", ShadingModel::gooch},
+      {"cel", ShadingModel::cel}}}};
 
 inline constexpr EnumTable<LightType, 3> kLightTypeWords{"light",
                                                          "light type",

@@ -107,6 +107,7 @@ void build_object(const ast::Entry& block, BuildContext& cx) {
   const ast::Entry* geometry = nullptr;
   const ast::Entry* sphere_normals = nullptr;
   std::optional<PendingMaterial> pending;
+  std::optional<MaterialDef> inline_material;
   EntryReader r(block, cx);
   for (const ast::Entry& e : r.entries()) {
     if (is_geometry(e.key)) {
@@ -133,6 +134,7 @@ void build_object(const ast::Entry& block, BuildContext& cx) {
         MaterialDef def = material_block(e, o.name, cx);
         o.front = def.front;
         o.back = def.back;
+        inline_material = std::move(def);
       } else if (auto v = r.value(e)) {
         if (auto n = val.name_value(*v, "material")) {
           pending = PendingMaterial{cx.scene.objects.size(), *n, v->loc};
@@ -142,6 +144,11 @@ void build_object(const ast::Entry& block, BuildContext& cx) {
     }
     if (is_transform(e.key)) {
       transform(e, r, o.model, cx);
+      continue;
+    }
+    if (e.key == "lines") {
+      r.use(e);
+      cx.object_lines[cx.scene.objects.size()] = lines_block(e, cx);
       continue;
     }
     auto v = r.value(e);
@@ -176,6 +183,11 @@ void build_object(const ast::Entry& block, BuildContext& cx) {
     }
   }
   r.finish();
+  if (inline_material) {
+    report_model_keys(*inline_material, std::span(&o.shading, 1),
+                      fmt::format("the object is shaded {}", word_of(kShadingWords, o.shading)),
+                      cx);
+  }
   if (geometry && cx.diags.error_count() == errors_before) {
     o.mesh = build_geometry(*geometry, sn, flat, cx);
   }

@@ -16,7 +16,9 @@ GoochTones gooch_paper_tones(vec3 diffuse, float b, float y, float alpha, float 
 }
 
 GoochTones gooch_tones(const Material& m) {
-  return m.gooch ? *m.gooch : gooch_paper_tones(m.diffuse);
+  if (m.gooch) return *m.gooch;
+  const GoochPaper& p = m.gooch_paper;
+  return gooch_paper_tones(m.diffuse, p.blue, p.yellow, p.alpha, p.beta);
 }
 
 vec3 gooch_mix(const GoochTones& tones, float n_dot_l) {

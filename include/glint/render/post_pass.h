@@ -10,6 +10,7 @@
 
 #include "glint/core/image.h"
 #include "glint/core/math.h"
+#include "glint/raster/visibility.h"
 #include "glint/scene/scene.h"
 
 namespace glint::render {
@@ -21,6 +22,8 @@ struct VisibleView {
   // Per sample s of pixel (x, y), at index (y * width + x) * samples + s, rows top-down:
   std::span<const uint32_t> ids;  // triangle id | raster::kBackFacingBit, or kEmptySample
   std::span<const float> depth;   // window-space depth in [0, 1]
+  // The same samples as the buffer raster/lines.h and raster/outline.h read; never null in run.
+  const raster::VisibilityBuffer* visibility = nullptr;
   // Per frame triangle (an id & raster::kTriangleIdMask):
   std::span<const vec3> face_normals;         // eye space, after the object's normals policy (made
                                               // for the post passes only, once per frame)

@@ -10,6 +10,7 @@
 
 #include "glint/core/file_loc.h"
 #include "glint/core/math.h"
+#include "glint/geom/adjacency.h"
 #include "glint/geom/mesh.h"
 
 namespace glint {
@@ -55,6 +56,12 @@ struct GoochTones {
   vec3 warm{0.0f};
 };
 
+// Gooch shading's paper form (Gooch et al. 1998): k_cool = (0, 0, b) + alpha·k_d,
+// k_warm = (y, y, 0) + beta·k_d, k_d the material's diffuse (shade::gooch_tones).
+struct GoochPaper {
+  float blue = 0.4f, yellow = 0.4f, alpha = 0.2f, beta = 0.6f;
+};
+
 // Cel shading's ramp (shading cel): `bands` equal bands, or, when `thresholds` is not empty,
 // ascending thresholds on the diffuse intensity with one more palette colour than thresholds.
 struct CelRamp {
@@ -70,10 +77,24 @@ struct Material {
   vec3 specular{0.0f};
   vec3 emission{0.0f};
   vec3 shininess{0.0f};  // per RGB channel; a single number fills all three
-  // gooch: the tones; unset = the paper's defaults from `diffuse` (shade::gooch_tones).
+  // gooch: the tones (`warm`, `cool`); unset = the paper's form from `diffuse` with
+  // `gooch_paper`'s constants (shade::gooch_tones).
   std::optional<GoochTones> gooch;
+  GoochPaper gooch_paper;
   CelRamp cel;  // cel
   FileLoc loc = kNoLoc;
+};
+
+// An object's edge lines (`lines { ... }`, render/lines_pass.h): which edges are drawn, and how.
+struct LineSettings {
+  bool silhouette = true;
+  std::optional<float> crease_deg;  // crease where face normals differ by more; nullopt: off
+  bool boundary = true;
+  float width = 1.0f;    // pixels
+  vec3 color{0.0f};      // scene-linear
+  bool outline = false;  // image-space outline (raster/outline.h), for meshes without adjacency
+
+  bool any_edges() const { return silhouette || crease_deg.has_value() || boundary; }
 };
 
 struct Object {
@@ -85,6 +106,10 @@ struct Object {
   ShadingModel shading = ShadingModel::gouraud;
   NormalsPolicy normals = NormalsPolicy::normalize;
   CullMode cull = CullMode::none;
+  // Edge lines; nullopt: none. The adjacency (welded by position) is set when lines draws
+  // mesh edges, built once per mesh and shared by the objects that share the mesh.
+  std::optional<LineSettings> lines;
+  std::shared_ptr<const geom::Adjacency> adjacency;
   FileLoc loc = kNoLoc;
 };
 

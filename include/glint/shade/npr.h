@@ -9,16 +9,17 @@ namespace glint::shade {
 
 // The paper's constants (course notes' typical values): k_blue = (0, 0, b),
 // k_yellow = (y, y, 0), k_cool = k_blue + alpha·k_d, k_warm = k_yellow + beta·k_d.
-inline constexpr float kGoochBlue = 0.4f;
-inline constexpr float kGoochYellow = 0.4f;
-inline constexpr float kGoochAlpha = 0.2f;
-inline constexpr float kGoochBeta = 0.6f;
+// (GoochPaper's defaults, the material's paper-form keys k_blue, k_yellow, alpha, beta.)
+inline constexpr float kGoochBlue = GoochPaper{}.blue;
+inline constexpr float kGoochYellow = GoochPaper{}.yellow;
+inline constexpr float kGoochAlpha = GoochPaper{}.alpha;
+inline constexpr float kGoochBeta = GoochPaper{}.beta;
 
 // The paper's form of the tones from a diffuse colour k_d.
 GoochTones gooch_paper_tones(vec3 diffuse, float b = kGoochBlue, float y = kGoochYellow,
                              float alpha = kGoochAlpha, float beta = kGoochBeta);
 
-// m.gooch, or the paper's defaults from m.diffuse.
+// m.gooch, or the paper's form from m.diffuse with m.gooch_paper's constants.
 GoochTones gooch_tones(const Material& m);
 
 // The lecture's form for one light: t = (1 + n.l)/2, t·warm + (1 − t)·cool, n.l raw (so the
