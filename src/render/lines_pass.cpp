@@ -20,6 +20,13 @@ bool scene_has_lines(const Scene& scene) {
   return false;
 }
 
+bool scene_has_outlines(const Scene& scene) {
+  for (const Object& o : scene.objects) {
+    if (o.lines && o.lines->outline) return true;
+  }
+  return false;
+}
+
 namespace {
 
 // The segments of object `oi`'s visible-candidate edges, in edge order.

@@ -10,6 +10,8 @@ namespace glint::render {
 
 // True when some object draws edge lines or an outline.
 bool scene_has_lines(const Scene& scene);
+// True when some object draws an outline (which reads VisibleView::face_normals).
+bool scene_has_outlines(const Scene& scene);
 
 // Per frame: classifies each object's edges from the eye (geom::classify_edges on the
 // object's shared adjacency, in object space), projects them from the clip-space vertices the

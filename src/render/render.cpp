@@ -152,7 +152,9 @@ struct ViewStorage {
   std::vector<uint32_t> ranges;
 };
 
-VisibleView visible_view(const VisibleFrame& f, ViewStorage& store) {
+// `face_normals`: fill VisibleView::face_normals (a frame-sized array; the lines pass needs it
+// only for outlines).
+VisibleView visible_view(const VisibleFrame& f, ViewStorage& store, bool face_normals) {
   VisibleView v;
   v.width = f.visibility.width;
   v.height = f.visibility.height;
@@ -160,7 +162,7 @@ VisibleView visible_view(const VisibleFrame& f, ViewStorage& store) {
   v.ids = {f.visibility.ids.data(), f.visibility.ids.size()};
   v.depth = {f.visibility.depth.data(), f.visibility.depth.size()};
   v.visibility = &f.visibility;
-  const size_t nt = f.triangle_object.size();
+  const size_t nt = face_normals ? f.triangle_object.size() : 0;
   store.face_normals.resize(nt);
   tbb::parallel_for(tbb::blocked_range<size_t>(0, nt, kFaceNormalGrain),
                     [&](const tbb::blocked_range<size_t>& r) {
@@ -194,7 +196,8 @@ void post_passes(const Scene& scene, const RenderOptions& options, const Visible
   const bool lines = scene_has_lines(scene);
   if (options.post_passes.empty() && !lines) return;
   ViewStorage store;
-  const VisibleView view = visible_view(frame, store);
+  const VisibleView view =
+      visible_view(frame, store, !options.post_passes.empty() || scene_has_outlines(scene));
   // The scene's own edge lines first: the caller's passes see the image a plain render gives.
   if (lines) LinesPass().run(scene, view, image);
   for (const auto& pass : options.post_passes) pass->run(scene, view, image);
