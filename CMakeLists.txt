@@ -63,10 +63,12 @@ glint_module(shade DEPS glint_scene)
 glint_module(render DEPS glint_raster glint_shade glint_scene TBB::tbb)
 glint_module(color DEPS glint_core PkgConfig::OCIO)
 glint_module(io DEPS glint_core PkgConfig::OIIO TinyGLTF::TinyGLTF)
+# Temporary (wave2-sweep): the batch branch brings the real batch line.
+glint_module(batch DEPS glint_core glint_scene)
 
 add_library(glint_lib INTERFACE)
 target_link_libraries(glint_lib INTERFACE glint_core glint_parse glint_geom glint_scene
-                      glint_raster glint_shade glint_render glint_color glint_io)
+                      glint_raster glint_shade glint_render glint_color glint_io glint_batch)
 
 file(GLOB cli_srcs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/cli/*.cpp)
 add_executable(glint ${cli_srcs})

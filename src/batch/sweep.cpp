@@ -1,0 +1,865 @@
+#include "glint/batch/sweep.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <map>
+#include <set>
+#include <system_error>
+#include <utility>
+
+namespace glint::batch {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr const char* kValuesHint = "values look like 1,5,10,50 or 1:128:8 or 1:128:log8";
+constexpr const char* kNumberHint = "numbers look like 42, -1.5 or 2.5e-3";
+
+bool is_digit(char c) {
+  return c >= '0' && c <= '9';
+}
+bool is_ident_start(char c) {
+  return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_';
+}
+bool is_ident_char(char c) {
+  return is_ident_start(c) || is_digit(c);
+}
+bool is_space(char c) {
+  return c == ' ' || c == '\t';
+}
+
+// The shortest text that reads back as `v` (std::to_chars), with -0 written as 0.
+std::string shortest(double v) {
+  if (v == 0.0) v = 0.0;
+  char buf[64];
+  auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v);
+  (void)ec;  // 64 characters hold any double
+  return std::string(buf, end);
+}
+
+// `v` rounded to kSweepValueDigits significant digits, as the double that decimal reads as.
+double round_to_digits(double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*e", kSweepValueDigits - 1, v);
+  return std::strtod(buf, nullptr);
+}
+
+struct Number {
+  double value = 0.0;
+  std::string unit;
+};
+
+// Reads `s` as a scene number (the lexer's grammar: sign, digits, fraction, exponent, then
+// an optional deg/rad suffix). nullopt when it is not one; `range_error` when it does not fit
+// a double.
+std::optional<Number> read_number(std::string_view s, bool* range_error) {
+  *range_error = false;
+  size_t p = 0;
+  if (p < s.size() && (s[p] == '-' || s[p] == '+')) ++p;
+  size_t digits = 0;
+  while (p < s.size() && is_digit(s[p])) ++p, ++digits;
+  if (p < s.size() && s[p] == '.') {
+    ++p;
+    while (p < s.size() && is_digit(s[p])) ++p, ++digits;
+  }
+  if (digits == 0) return std::nullopt;
+  if (p < s.size() && (s[p] == 'e' || s[p] == 'E')) {
+    size_t q = p + 1;
+    if (q < s.size() && (s[q] == '-' || s[q] == '+')) ++q;
+    if (q >= s.size() || !is_digit(s[q])) return std::nullopt;
+    p = q;
+    while (p < s.size() && is_digit(s[p])) ++p;
+  }
+  std::string_view number = s.substr(0, p);
+  std::string_view unit = s.substr(p);
+  if (!unit.empty() && unit != "deg" && unit != "rad") return std::nullopt;
+  if (number.front() == '+') number.remove_prefix(1);
+  Number n;
+  auto [ptr, ec] = std::from_chars(number.data(), number.data() + number.size(), n.value);
+  if (ec == std::errc::result_out_of_range || (ec == std::errc() && !std::isfinite(n.value))) {
+    *range_error = true;
+    return std::nullopt;
+  }
+  if (ec != std::errc() || ptr != number.data() + number.size()) return std::nullopt;
+  n.unit = std::string(unit);
+  return n;
+}
+
+class ValuesParser {
+ public:
+  ValuesParser(std::string_view text, FileLoc first, Diagnostics& diags)
+      : m_text(text), m_first(first), m_diags(diags) {}
+
+  std::optional<std::vector<SweepValue>> parse() {
+    size_t errors_before = m_diags.error_count();
+    size_t begin = 0;
+    int depth = 0;
+    bool in_string = false;
+    size_t open = 0;  // the '[' or '"' that is open
+    for (size_t i = 0; i <= m_text.size(); ++i) {
+      if (i == m_text.size()) {
+        if (in_string) {
+          error(open, 1, "unterminated string: missing '\"'", "close the string before the end");
+        } else if (depth > 0) {
+          error(open, 1, "unterminated vector: missing ']'", "close the vector before the end");
+        } else {
+          item(begin, i, true);
+        }
+        break;
+      }
+      char c = m_text[i];
+      if (in_string) {
+        if (c == '\\' && i + 1 < m_text.size()) {
+          ++i;
+        } else if (c == '"') {
+          in_string = false;
+        }
+        continue;
+      }
+      if (c == '"') {
+        in_string = true;
+        open = i;
+      } else if (c == '[') {
+        if (depth == 0) open = i;
+        ++depth;
+      } else if (c == ']') {
+        if (depth == 0) {
+          error(i, 1, "unexpected ']'", "a vector looks like [1 0 0]");
+          return std::nullopt;
+        }
+        --depth;
+      } else if (c == ',' && depth == 0) {
+        item(begin, i, false);
+        begin = i + 1;
+      }
+    }
+    if (m_diags.error_count() > errors_before) return std::nullopt;
+    if (m_values.size() > kMaxSweepValues) {
+      error(0, m_text.size(),
+            fmt::format("{} values, more than the {} one parameter may take", m_values.size(),
+                        kMaxSweepValues),
+            "sweep fewer values, or split the sweep");
+      return std::nullopt;
+    }
+    return std::move(m_values);
+  }
+
+ private:
+  FileLoc loc(size_t offset, size_t length) const {
+    return FileLoc{m_first.file, m_first.line, m_first.column + uint32_t(offset),
+                   uint32_t(std::max<size_t>(length, 1))};
+  }
+  void error(size_t offset, size_t length, std::string message, std::string hint = {}) {
+    m_diags.error(loc(offset, length), std::move(message), std::move(hint));
+  }
+
+  // One comma-separated item, [begin, end) with its spaces; `last`: nothing follows it.
+  void item(size_t begin, size_t end, bool last) {
+    while (begin < end && is_space(m_text[begin])) ++begin;
+    while (end > begin && is_space(m_text[end - 1])) --end;
+    if (begin == end) {
+      if (m_text.find_first_not_of(" \t") == std::string_view::npos) {
+        error(0, m_text.size(), "expected values", kValuesHint);
+      } else if (last) {
+        error(end > 0 ? end - 1 : 0, 1, "expected a value after ','", kValuesHint);
+      } else {
+        error(begin, 1, "expected a value before ','", kValuesHint);
+      }
+      return;
+    }
+    std::string_view s = m_text.substr(begin, end - begin);
+    char c = s.front();
+    if (c == '[') {
+      vector(begin, end);
+    } else if (c == '"') {
+      string(begin, end);
+    } else if (s.find(':') != std::string_view::npos) {
+      range(begin, end);
+    } else if (is_ident_start(c)) {
+      name(begin, end);
+    } else {
+      SweepValue v;
+      if (!number(begin, end, v)) return;
+      m_values.push_back(std::move(v));
+    }
+  }
+
+  // A number item [begin, end) into `v`; false after an error.
+  bool number(size_t begin, size_t end, SweepValue& v) {
+    std::string_view s = m_text.substr(begin, end - begin);
+    bool range_error = false;
+    std::optional<Number> n = read_number(s, &range_error);
+    if (!n) {
+      if (range_error) {
+        error(begin, end - begin, fmt::format("number \"{}\" is out of range", s),
+              "numbers must fit a double");
+      } else {
+        error(begin, end - begin, fmt::format("malformed number \"{}\"", s), kNumberHint);
+      }
+      return false;
+    }
+    v.kind = SweepValueKind::number;
+    v.text = std::string(s);
+    v.numbers = {n->value};
+    v.unit = n->unit;
+    v.loc = loc(begin, end - begin);
+    return true;
+  }
+
+  void name(size_t begin, size_t end) {
+    for (size_t i = begin; i < end; ++i) {
+      if (!is_ident_char(m_text[i])) {
+        error(i, 1,
+              fmt::format("unexpected '{}' in the name \"{}\"", m_text[i],
+                          m_text.substr(begin, end - begin)),
+              "a name is letters, digits and '_'; other text goes in quotes: \"a b\"");
+        return;
+      }
+    }
+    SweepValue v;
+    v.kind = SweepValueKind::name;
+    v.text = std::string(m_text.substr(begin, end - begin));
+    v.label = v.text;
+    v.loc = loc(begin, end - begin);
+    m_values.push_back(std::move(v));
+  }
+
+  void string(size_t begin, size_t end) {
+    // The splitter closed the string; find where, and require nothing after it.
+    std::string contents;
+    size_t i = begin + 1;
+    for (; i < end && m_text[i] != '"'; ++i) {
+      if (m_text[i] != '\\') {
+        contents += m_text[i];
+        continue;
+      }
+      char e = i + 1 < end ? m_text[i + 1] : '\0';
+      switch (e) {
+        case '"':
+        case '\\':
+          contents += e;
+          break;
+        case 'n':
+          contents += '\n';
+          break;
+        case 't':
+          contents += '\t';
+          break;
+        default:
+          error(i, 2, fmt::format("unknown escape \"\\{}\"", e),
+                "the escapes are \\\", \\\\, \\n and \\t");
+          return;
+      }
+      ++i;
+    }
+    if (i + 1 != end) {
+      error(i + 1, end - i - 1, "unexpected text after the string", "separate values with ','");
+      return;
+    }
+    SweepValue v;
+    v.kind = SweepValueKind::string;
+    v.text = std::string(m_text.substr(begin, end - begin));
+    v.label = std::move(contents);
+    v.loc = loc(begin, end - begin);
+    m_values.push_back(std::move(v));
+  }
+
+  void vector(size_t begin, size_t end) {
+    if (size_t nested = m_text.find('[', begin + 1); nested < end) {
+      error(nested, 1, "nested vectors cannot be swept", "a vector looks like [1 0 0]");
+      return;
+    }
+    size_t close = m_text.find(']', begin);  // the splitter balanced the brackets
+    if (close + 1 != end) {
+      error(close + 1, end - close - 1, "unexpected text after the vector",
+            "separate values with ','");
+      return;
+    }
+    SweepValue v;
+    v.kind = SweepValueKind::vector;
+    v.loc = loc(begin, end - begin);
+    size_t i = begin + 1;
+    while (i < close) {
+      if (is_space(m_text[i])) {
+        ++i;
+        continue;
+      }
+      size_t j = i;
+      while (j < close && !is_space(m_text[j])) ++j;
+      SweepValue element;
+      if (!number(i, j, element)) return;
+      if (!element.unit.empty()) {
+        error(i, j - i,
+              fmt::format("a vector element cannot have a unit: \"{}\"", m_text.substr(i, j - i)));
+        return;
+      }
+      v.numbers.push_back(element.numbers[0]);
+      v.element_texts.push_back(element.text);
+      i = j;
+    }
+    if (v.numbers.empty()) {
+      error(begin, end - begin, "empty vector", "a vector looks like [1 0 0]");
+      return;
+    }
+    v.text = "[";
+    for (size_t k = 0; k < v.element_texts.size(); ++k) {
+      if (k > 0) v.text += ' ';
+      v.text += v.element_texts[k];
+    }
+    v.text += ']';
+    m_values.push_back(std::move(v));
+  }
+
+  // A:B:N or A:B:logN.
+  void range(size_t begin, size_t end) {
+    size_t c1 = m_text.find(':', begin);
+    size_t c2 = m_text.find(':', c1 + 1);
+    if (c2 >= end || m_text.find(':', c2 + 1) < end) {
+      error(begin, end - begin,
+            fmt::format("malformed range \"{}\"", m_text.substr(begin, end - begin)),
+            "a range is FIRST:LAST:COUNT or FIRST:LAST:logCOUNT, e.g. 1:128:8 or 1:128:log8");
+      return;
+    }
+    auto trimmed = [&](size_t b, size_t e) {
+      while (b < e && is_space(m_text[b])) ++b;
+      while (e > b && is_space(m_text[e - 1])) --e;
+      return std::pair{b, e};
+    };
+    auto [a0, a1] = trimmed(begin, c1);
+    auto [b0, b1] = trimmed(c1 + 1, c2);
+    auto [n0, n1] = trimmed(c2 + 1, end);
+    if (a0 == a1 || b0 == b1 || n0 == n1) {
+      size_t at = a0 == a1 ? c1 : b0 == b1 ? c2 : end - 1;
+      error(at, 1, "a range needs a first value, a last value and a count",
+            "a range is FIRST:LAST:COUNT or FIRST:LAST:logCOUNT, e.g. 1:128:8 or 1:128:log8");
+      return;
+    }
+    SweepValue first, last;
+    bool ok = number(a0, a1, first);
+    ok = number(b0, b1, last) && ok;
+    std::string_view count_text = m_text.substr(n0, n1 - n0);
+    bool log = count_text.substr(0, 3) == "log";
+    size_t digits_at = n0 + (log ? 3 : 0);
+    std::string_view digits = m_text.substr(digits_at, n1 - digits_at);
+    size_t count = 0;
+    auto [ptr, ec] = std::from_chars(digits.data(), digits.data() + digits.size(), count);
+    bool count_ok = !digits.empty() && ec == std::errc() && ptr == digits.data() + digits.size();
+    if (!count_ok) {
+      error(n0, n1 - n0, fmt::format("malformed count \"{}\"", count_text),
+            "the count is a whole number, or log and a whole number: 8 or log8");
+      return;
+    }
+    if (count < 2) {
+      error(digits_at, n1 - digits_at,
+            fmt::format("a range needs at least 2 values, not {}", count),
+            "list a single value as it is: 32");
+      return;
+    }
+    if (count > kMaxSweepValues) {
+      error(
+          digits_at, n1 - digits_at,
+          fmt::format("{} values, more than the {} one parameter may take", count, kMaxSweepValues),
+          "sweep fewer values, or split the sweep");
+      return;
+    }
+    if (!ok) return;
+    if (first.unit != last.unit) {
+      error(b0, b1 - b0,
+            fmt::format("the ends of a range have different units: \"{}\" and \"{}\"", first.text,
+                        last.text),
+            "write both ends with the same unit, e.g. 10deg:40deg:4");
+      return;
+    }
+    double a = first.numbers[0], b = last.numbers[0];
+    if (log && !(a > 0.0 && b > 0.0)) {
+      error(a > 0.0 ? b0 : a0, a > 0.0 ? b1 - b0 : a1 - a0,
+            "the ends of a log range must be greater than 0", "use a linear range: 0:1:8");
+      return;
+    }
+    FileLoc at = loc(begin, end - begin);
+    for (size_t i = 0; i < count; ++i) {
+      double t = double(i) / double(count - 1);
+      double x = i == 0           ? a
+                 : i == count - 1 ? b
+                 : log            ? std::exp(std::lerp(std::log(a), std::log(b), t))
+                                  : std::lerp(a, b, t);
+      if (i != 0 && i != count - 1) x = round_to_digits(x);
+      if (!std::isfinite(x)) {
+        error(begin, end - begin, "the range's values do not fit a double");
+        return;
+      }
+      SweepValue v;
+      v.kind = SweepValueKind::number;
+      v.numbers = {x};
+      v.unit = first.unit;
+      v.text = shortest(x) + first.unit;
+      v.loc = at;
+      m_values.push_back(std::move(v));
+    }
+  }
+
+  std::string_view m_text;
+  FileLoc m_first;
+  Diagnostics& m_diags;
+  std::vector<SweepValue> m_values;
+};
+
+std::string quoted_names(const std::vector<SweepParam>& params) {
+  std::string out;
+  for (size_t i = 0; i < params.size(); ++i) {
+    if (i > 0) out += ", ";
+    out += "\"" + params[i].name + "\"";
+  }
+  return out;
+}
+
+std::string json_string(std::string_view s) {
+  std::string out = "\"";
+  for (char c : s) {
+    switch (c) {
+      case '"':
+        out += "\\\"";
+        break;
+      case '\\':
+        out += "\\\\";
+        break;
+      case '\n':
+        out += "\\n";
+        break;
+      case '\t':
+        out += "\\t";
+        break;
+      case '\r':
+        out += "\\r";
+        break;
+      default:
+        if (static_cast<unsigned char>(c) < 0x20) {
+          out += fmt::format("\\u{:04x}", int(c));
+        } else {
+          out += c;
+        }
+    }
+  }
+  return out + "\"";
+}
+
+std::string json_value(const SweepValue& v) {
+  switch (v.kind) {
+    case SweepValueKind::number:
+      return v.unit.empty() ? shortest(v.numbers[0]) : json_string(v.text);
+    case SweepValueKind::vector: {
+      std::string out = "[";
+      for (size_t i = 0; i < v.numbers.size(); ++i) {
+        if (i > 0) out += ", ";
+        out += shortest(v.numbers[i]);
+      }
+      return out + "]";
+    }
+    case SweepValueKind::name:
+    case SweepValueKind::string:
+      break;
+  }
+  return json_string(v.label);
+}
+
+std::string csv_field(const std::string& s) {
+  bool quote = s.find_first_of(",\"\r\n") != std::string::npos ||
+               (!s.empty() && (is_space(s.front()) || is_space(s.back())));
+  if (!quote) return s;
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"') out += '"';
+    out += c;
+  }
+  return out + "\"";
+}
+
+// A parsed output pattern: literal text and placeholders.
+struct PatternPart {
+  enum class Kind { literal, param, scene, index } kind = Kind::literal;
+  std::string text;  // literal
+  size_t param = 0;  // param
+  int width = 0;     // index: minimum digits (0: the width of the largest index)
+};
+
+std::optional<std::vector<PatternPart>> parse_pattern(std::string_view pattern, FileLoc first,
+                                                      const std::vector<SweepParam>& params,
+                                                      Diagnostics& diags) {
+  auto loc = [&](size_t offset, size_t length) {
+    return FileLoc{first.file, first.line, first.column + uint32_t(offset),
+                   uint32_t(std::max<size_t>(length, 1))};
+  };
+  std::vector<PatternPart> parts;
+  auto literal = [&](char c) {
+    if (parts.empty() || parts.back().kind != PatternPart::Kind::literal) parts.push_back({});
+    parts.back().text += c;
+  };
+  bool ok = true;
+  for (size_t i = 0; i < pattern.size(); ++i) {
+    char c = pattern[i];
+    if (c == '{' && i + 1 < pattern.size() && pattern[i + 1] == '{') {
+      literal('{');
+      ++i;
+    } else if (c == '}' && i + 1 < pattern.size() && pattern[i + 1] == '}') {
+      literal('}');
+      ++i;
+    } else if (c == '}') {
+      diags.error(loc(i, 1), "unmatched '}' in the output pattern", "write }} for a '}'");
+      ok = false;
+    } else if (c == '#') {
+      size_t j = i;
+      while (j < pattern.size() && pattern[j] == '#') ++j;
+      parts.push_back({PatternPart::Kind::index, {}, 0, int(j - i)});
+      i = j - 1;
+    } else if (c == '{') {
+      size_t close = pattern.find('}', i);
+      if (close == std::string_view::npos) {
+        diags.error(loc(i, 1), "unclosed '{' in the output pattern",
+                    "placeholders look like {shininess}; write {{ for a '{'");
+        ok = false;
+        break;
+      }
+      std::string name(pattern.substr(i + 1, close - i - 1));
+      FileLoc at = loc(i, close - i + 1);
+      auto param = std::find_if(params.begin(), params.end(),
+                                [&](const SweepParam& p) { return p.name == name; });
+      if (name == "#") {
+        parts.push_back({PatternPart::Kind::index, {}, 0, 0});
+      } else if (name == "scene" && param != params.end()) {
+        diags.error(at, "{scene} is ambiguous: a swept parameter is named \"scene\" too",
+                    "rename the parameter, or write the scene's name out");
+        ok = false;
+      } else if (name == "scene") {
+        parts.push_back({PatternPart::Kind::scene, {}, 0, 0});
+      } else if (param != params.end()) {
+        parts.push_back({PatternPart::Kind::param, {}, size_t(param - params.begin()), 0});
+      } else {
+        std::vector<std::string> candidates = {"#", "scene"};
+        for (const SweepParam& p : params) candidates.push_back(p.name);
+        std::string best = closest_match(name, candidates);
+        std::string all;
+        for (const std::string& cand : candidates) all += (all.empty() ? "{" : ", {") + cand + "}";
+        diags.error(at, fmt::format("unknown placeholder {{{}}} in the output pattern", name),
+                    best.empty() ? fmt::format("the placeholders are {}", all)
+                                 : fmt::format("did you mean {{{}}}?", best));
+        ok = false;
+      }
+      i = close;
+    } else {
+      literal(c);
+    }
+  }
+  if (!ok) return std::nullopt;
+  return parts;
+}
+
+size_t digit_count(size_t n) {
+  size_t d = 1;
+  while (n >= 10) n /= 10, ++d;
+  return d;
+}
+
+}  // namespace
+
+std::optional<std::vector<SweepValue>> parse_sweep_values(std::string_view text, FileLoc first,
+                                                          Diagnostics& diags) {
+  return ValuesParser(text, first, diags).parse();
+}
+
+std::optional<SweepParam> parse_param_flag(const std::string& arg, SourceManager& sources,
+                                           Diagnostics& diags) {
+  uint32_t file = sources.add("<--param>", arg);
+  size_t eq = arg.find('=');
+  std::string_view name = std::string_view(arg).substr(0, std::min(eq, arg.size()));
+  if (eq == std::string::npos) {
+    diags.error(FileLoc{file, 1, 1, uint32_t(std::max<size_t>(arg.size(), 1))},
+                "expected NAME=VALUES", "e.g. --param shininess=1:128:log8");
+    return std::nullopt;
+  }
+  bool name_ok = !name.empty() && is_ident_start(name.front());
+  for (char c : name) name_ok = name_ok && is_ident_char(c);
+  if (!name_ok) {
+    diags.error(FileLoc{file, 1, 1, uint32_t(std::max<size_t>(name.size(), 1))},
+                name.empty() ? std::string("expected a parameter name before '='")
+                             : fmt::format("\"{}\" is not a parameter name", name),
+                "a parameter name is letters, digits and '_', e.g. --param shininess=1,8,64");
+    return std::nullopt;
+  }
+  SweepParam param;
+  param.name = std::string(name);
+  param.loc = FileLoc{file, 1, 1, uint32_t(name.size())};
+  std::optional<std::vector<SweepValue>> values = parse_sweep_values(
+      std::string_view(arg).substr(eq + 1), FileLoc{file, 1, uint32_t(eq + 2), 1}, diags);
+  if (!values) return std::nullopt;
+  param.values = std::move(*values);
+  return param;
+}
+
+std::vector<SweepFrame> sweep_frames(const std::vector<SweepParam>& params, SweepMode mode,
+                                     Diagnostics& diags) {
+  if (params.empty()) {
+    diags.error(kNoLoc, "a sweep needs at least one parameter",
+                "add --param NAME=VALUES, e.g. --param shininess=1:128:log8");
+    return {};
+  }
+  bool ok = true;
+  for (size_t i = 0; i < params.size(); ++i) {
+    for (size_t j = 0; j < i; ++j) {
+      if (params[j].name == params[i].name) {
+        diags.error(params[i].loc, fmt::format("parameter \"{}\" is swept twice", params[i].name),
+                    "give all its values in one list: --param NAME=1,2,3");
+        diags.note(params[j].loc, "first swept here");
+        ok = false;
+        break;
+      }
+    }
+  }
+  if (mode == SweepMode::zip) {
+    for (const SweepParam& p : params) {
+      if (p.values.size() != params[0].values.size()) {
+        diags.error(p.loc,
+                    fmt::format("a zip pairs equal numbers of values, but \"{}\" has {} and "
+                                "\"{}\" has {}",
+                                params[0].name, params[0].values.size(), p.name, p.values.size()),
+                    "give every parameter the same count, or sweep a grid (without --zip)");
+        ok = false;
+      }
+    }
+  }
+  if (!ok) return {};
+  size_t count = mode == SweepMode::zip ? params[0].values.size() : 1;
+  if (mode == SweepMode::grid) {
+    for (const SweepParam& p : params) {
+      if (p.values.size() > kMaxSweepFrames || count * p.values.size() > kMaxSweepFrames) {
+        diags.error(kNoLoc,
+                    fmt::format("the grid of {} has more than {} frames", quoted_names(params),
+                                kMaxSweepFrames),
+                    "sweep fewer values, or split the sweep into several");
+        return {};
+      }
+      count *= p.values.size();
+    }
+  }
+  std::vector<SweepFrame> frames(count);
+  for (size_t f = 0; f < count; ++f) {
+    frames[f].index = f;
+    frames[f].choice.resize(params.size());
+    size_t rest = f;
+    for (size_t k = params.size(); k-- > 0;) {
+      if (mode == SweepMode::zip) {
+        frames[f].choice[k] = f;
+      } else {
+        frames[f].choice[k] = rest % params[k].values.size();
+        rest /= params[k].values.size();
+      }
+    }
+  }
+  return frames;
+}
+
+std::vector<scene::ParamOverride> frame_overrides(const std::vector<SweepParam>& params,
+                                                  const SweepFrame& frame) {
+  std::vector<scene::ParamOverride> out;
+  for (size_t k = 0; k < params.size(); ++k) {
+    out.push_back({params[k].name, params[k].values[frame.choice[k]].text});
+  }
+  return out;
+}
+
+std::string file_text(const SweepValue& value) {
+  switch (value.kind) {
+    case SweepValueKind::number:
+      return value.text;
+    case SweepValueKind::vector: {
+      std::string out;
+      for (size_t i = 0; i < value.element_texts.size(); ++i) {
+        if (i > 0) out += '_';
+        out += value.element_texts[i];
+      }
+      return out;
+    }
+    case SweepValueKind::name:
+    case SweepValueKind::string:
+      break;
+  }
+  return value.label;
+}
+
+std::string default_sweep_pattern(const std::string& scene_path, const std::string& output_file) {
+  auto escaped = [](const std::string& s) {
+    std::string out;
+    for (char c : s) {
+      if (c == '{' || c == '}') out += c;
+      out += c;
+    }
+    return out;
+  };
+  if (output_file.empty()) return escaped(fs::path(scene_path).stem().string()) + "_{#}.png";
+  fs::path out = fs::path(output_file);
+  if (out.is_relative()) out = fs::path(scene_path).parent_path() / out;
+  fs::path named = out.parent_path() / (out.stem().string() + "\x01" + out.extension().string());
+  std::string text = escaped(named.string());
+  return text.replace(text.find('\x01'), 1, "_{#}");
+}
+
+std::vector<std::string> sweep_output_paths(std::string_view pattern, FileLoc first,
+                                            const std::string& scene_path,
+                                            const std::vector<SweepParam>& params,
+                                            const std::vector<SweepFrame>& frames,
+                                            Diagnostics& diags) {
+  std::optional<std::vector<PatternPart>> parts = parse_pattern(pattern, first, params, diags);
+  if (!parts) return {};
+  bool ok = true;
+  std::set<size_t> used;
+  for (const PatternPart& part : *parts) {
+    if (part.kind == PatternPart::Kind::param) used.insert(part.param);
+  }
+  for (size_t k : used) {
+    for (const SweepValue& v : params[k].values) {
+      std::string text = file_text(v);
+      if (text.empty() || text.find_first_of(std::string_view("/\0", 2)) != std::string::npos) {
+        diags.error(v.loc,
+                    fmt::format("value {} of \"{}\" cannot go into a file name{}", v.text,
+                                params[k].name, text.empty() ? ": it is empty" : ": it has '/'"),
+                    "use {#} in the output pattern instead of this parameter");
+        ok = false;
+        break;
+      }
+    }
+  }
+  if (!ok) return {};
+  std::string stem = fs::path(scene_path).stem().string();
+  size_t index_width = digit_count(frames.empty() ? 0 : frames.size() - 1);
+  std::vector<std::string> paths;
+  std::map<std::string, size_t> first_frame;  // normalised path -> first frame writing it
+  size_t collisions = 0;
+  std::pair<size_t, size_t> first_collision;
+  for (const SweepFrame& frame : frames) {
+    std::string path;
+    for (const PatternPart& part : *parts) {
+      switch (part.kind) {
+        case PatternPart::Kind::literal:
+          path += part.text;
+          break;
+        case PatternPart::Kind::scene:
+          path += stem;
+          break;
+        case PatternPart::Kind::param:
+          path += file_text(params[part.param].values[frame.choice[part.param]]);
+          break;
+        case PatternPart::Kind::index: {
+          std::string digits = std::to_string(frame.index);
+          size_t width = part.width > 0 ? size_t(part.width) : index_width;
+          if (digits.size() < width) path.append(width - digits.size(), '0');
+          path += digits;
+          break;
+        }
+      }
+    }
+    std::string key = fs::path(path).lexically_normal().string();
+    auto [it, fresh] = first_frame.emplace(key, frame.index);
+    if (!fresh) {
+      if (collisions == 0) first_collision = {it->second, frame.index};
+      ++collisions;
+    }
+    paths.push_back(std::move(path));
+  }
+  if (collisions > 0) {
+    std::string hint = params.empty()
+                           ? std::string("put {#} in the output pattern")
+                           : fmt::format(
+                                 "put {{#}} or a swept parameter such as {{{}}} in the output "
+                                 "pattern",
+                                 params[0].name);
+    diags.error(
+        FileLoc{first.file, first.line, first.column,
+                uint32_t(std::max<size_t>(pattern.size(), 1))},
+        fmt::format("frames {} and {} would both write \"{}\"{}", first_collision.first,
+                    first_collision.second, paths[first_collision.second],
+                    collisions > 1
+                        ? fmt::format(" ({} frames repeat an earlier frame's file)", collisions)
+                        : std::string()),
+        hint);
+    return {};
+  }
+  return paths;
+}
+
+std::string manifest_csv(const std::vector<SweepParam>& params,
+                         const std::vector<SweepFrame>& frames,
+                         const std::vector<std::string>& files) {
+  std::string out = "index,file";
+  for (const SweepParam& p : params) {
+    out += ',';
+    out += csv_field(p.name);
+  }
+  out += '\n';
+  for (const SweepFrame& f : frames) {
+    out += std::to_string(f.index);
+    out += ',';
+    out += csv_field(f.index < files.size() ? files[f.index] : "");
+    for (size_t k = 0; k < params.size(); ++k) {
+      out += ',';
+      out += csv_field(params[k].values[f.choice[k]].text);
+    }
+    out += '\n';
+  }
+  return out;
+}
+
+std::string manifest_json(const std::string& scene_path, SweepMode mode,
+                          const std::vector<SweepParam>& params,
+                          const std::vector<SweepFrame>& frames,
+                          const std::vector<std::string>& files) {
+  std::string out = "{\n  \"scene\": " + json_string(scene_path) + ",\n";
+  out += std::string("  \"mode\": \"") + (mode == SweepMode::zip ? "zip" : "grid") + "\",\n";
+  out += "  \"params\": [";
+  for (size_t k = 0; k < params.size(); ++k) {
+    out += (k > 0 ? ", " : "") + json_string(params[k].name);
+  }
+  out += "],\n  \"frames\": [";
+  for (size_t i = 0; i < frames.size(); ++i) {
+    const SweepFrame& f = frames[i];
+    out += i > 0 ? ",\n    " : "\n    ";
+    out += fmt::format("{{\"index\": {}, \"file\": {}, \"values\": {{", f.index,
+                       json_string(f.index < files.size() ? files[f.index] : ""));
+    for (size_t k = 0; k < params.size(); ++k) {
+      out += (k > 0 ? ", " : "") + json_string(params[k].name) + ": " +
+             json_value(params[k].values[f.choice[k]]);
+    }
+    out += "}}";
+  }
+  out += frames.empty() ? "]\n}\n" : "\n  ]\n}\n";
+  return out;
+}
+
+SweepSheetLabels sweep_sheet_labels(const std::vector<SweepParam>& params, SweepMode mode,
+                                    const std::vector<SweepFrame>& frames) {
+  SweepSheetLabels labels;
+  for (const SweepFrame& f : frames) {
+    std::vector<std::string> lines;
+    for (size_t k = 0; k < params.size(); ++k) {
+      lines.push_back(params[k].name + "=" + params[k].values[f.choice[k]].text);
+    }
+    labels.cells.push_back(std::move(lines));
+  }
+  if (mode == SweepMode::grid && params.size() == 2) {
+    labels.columns = int(params[1].values.size());
+    for (const SweepValue& v : params[1].values) {
+      labels.column_headings.push_back(params[1].name + "=" + v.text);
+    }
+    for (const SweepValue& v : params[0].values) {
+      labels.row_headings.push_back(params[0].name + "=" + v.text);
+    }
+  }
+  return labels;
+}
+
+}  // namespace glint::batch
