@@ -23,6 +23,10 @@ pkg_check_modules(OCIO REQUIRED IMPORTED_TARGET OpenColorIO)
 find_package(TBB REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(fmt REQUIRED)
+# SHA-256 of a batch job's inputs (the up-to-date check): OpenSSL's is in every Debian
+# (libssl-dev); the JSON report with nlohmann-json3-dev.
+find_package(OpenSSL REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
 
 add_library(glint_warnings INTERFACE)
 target_compile_options(glint_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow
@@ -63,8 +67,8 @@ glint_module(shade DEPS glint_scene)
 glint_module(render DEPS glint_raster glint_shade glint_scene TBB::tbb)
 glint_module(color DEPS glint_core PkgConfig::OCIO)
 glint_module(io DEPS glint_core PkgConfig::OIIO TinyGLTF::TinyGLTF)
-# Temporary (wave2-sweep): the batch branch brings the real batch line.
-glint_module(batch DEPS glint_core glint_scene)
+glint_module(batch DEPS glint_scene glint_render glint_color glint_io OpenSSL::Crypto
+             nlohmann_json::nlohmann_json)
 
 add_library(glint_lib INTERFACE)
 target_link_libraries(glint_lib INTERFACE glint_core glint_parse glint_geom glint_scene
@@ -96,6 +100,13 @@ endif()
 if(GLINT_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+  # A real one-node Slurm (root, slurm-wlm, munge): a batch as a job array against one
+  # process. Skipped, with the reason, where Slurm cannot start; `ctest -LE farm` leaves it out.
+  add_test(NAME farm.SlurmArrayEqualsOneProcess
+           COMMAND ${PROJECT_SOURCE_DIR}/scripts/farm-test.sh $<TARGET_FILE:glint>
+                   ${PROJECT_BINARY_DIR}/farm_test)
+  set_tests_properties(farm.SlurmArrayEqualsOneProcess PROPERTIES LABELS farm
+                       SKIP_RETURN_CODE 77 TIMEOUT 300)
 endif()
 if(GLINT_BUILD_BENCH AND NOT GLINT_SANITIZE)
   add_subdirectory(bench)

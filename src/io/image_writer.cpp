@@ -1,22 +1,28 @@
-// The one file that talks to OpenImageIO: OIIO's bool + geterror() become glint::Error here.
+// Writes through OpenImageIO: OIIO's bool + geterror() become a reason string, and a reason
+// a diagnostic, here (the throwing write_image gives glint::Error for tools and tests).
 #include "glint/io/image_writer.h"
 
 #include <OpenImageIO/imageio.h>
 #include <fcntl.h>
+#include <signal.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <filesystem>
 #include <memory>
+#include <regex>
 #include <set>
 #include <system_error>
 
 #include "glint/core/error.h"
 #include "glint/core/version.h"
+#include "io/oiio_error.h"
 
 namespace glint::io {
 
@@ -24,7 +30,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-enum class Format { exr, png, tiff, jpeg, unknown };
+using Format = ImageFormat;
 
 // Attempts at a free temporary name before giving up (others writing the same file).
 constexpr int kMaxTempAttempts = 1000;
@@ -33,36 +39,8 @@ std::string quoted(const std::string& s) {
   return "\"" + s + "\"";
 }
 
-Format format_of(const std::string& path) {
-  std::string ext = fs::path(path).extension().string();
-  for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
-  if (ext == ".exr") return Format::exr;
-  if (ext == ".png") return Format::png;
-  if (ext == ".tif" || ext == ".tiff") return Format::tiff;
-  if (ext == ".jpg" || ext == ".jpeg") return Format::jpeg;
-  return Format::unknown;
-}
-
-const char* format_name(Format f) {
-  switch (f) {
-    case Format::exr:
-      return "EXR";
-    case Format::png:
-      return "PNG";
-    case Format::tiff:
-      return "TIFF";
-    case Format::jpeg:
-      return "JPEG";
-    case Format::unknown:
-      break;
-  }
-  return "unknown";
-}
-
-[[noreturn]] void throw_unsupported(const std::string& path) {
-  throw Error("cannot write " + quoted(path) +
-              ": unsupported extension (use .png, .exr, .tif, .tiff, .jpg or .jpeg)");
-}
+constexpr const char* kUnsupported =
+    "unsupported extension (use .png, .exr, .tif, .tiff, .jpg or .jpeg)";
 
 bool type_allowed(Format f, PixelType t) {
   switch (f) {
@@ -133,105 +111,169 @@ std::vector<T> pack_rgb(const FloatImage& img, const int index[3]) {
   return out;
 }
 
-void validate(const std::string& path, const FloatImage& img) {
-  const std::string what = "cannot write " + quoted(path) + ": ";
+// Why `img` cannot be written, or empty.
+std::string invalid_reason(const FloatImage& img) {
   if (img.width <= 0 || img.height <= 0 || img.channels() <= 0) {
-    throw Error(what + "empty image (" + std::to_string(img.width) + "x" +
-                std::to_string(img.height) + ", " + std::to_string(img.channels()) + " channels)");
+    return "empty image (" + std::to_string(img.width) + "x" + std::to_string(img.height) + ", " +
+           std::to_string(img.channels()) + " channels)";
   }
   const size_t expected = size_t(img.width) * size_t(img.height) * size_t(img.channels());
   if (img.pixels.size() != expected) {
-    throw Error(what + "the image has " + std::to_string(img.pixels.size()) + " samples, " +
-                std::to_string(expected) + " expected");
+    return "the image has " + std::to_string(img.pixels.size()) + " samples, " +
+           std::to_string(expected) + " expected";
   }
   std::set<std::string> seen;
   for (const std::string& name : img.channel_names) {
-    if (name.empty()) throw Error(what + "a channel has no name");
-    if (!seen.insert(name).second) throw Error(what + "duplicate channel " + quoted(name));
+    if (name.empty()) return "a channel has no name";
+    if (!seen.insert(name).second) return "duplicate channel " + quoted(name);
   }
+  return {};
 }
 
-// Creates (O_EXCL) a free temporary file next to `path`, keeping its extension so that OIIO
-// picks the same format: "dir/.name.tmp-<pid>-<n>.ext".
-std::string reserve_temp(const std::string& path) {
-  const fs::path p(path);
-  const fs::path dir = p.parent_path().empty() ? fs::path(".") : p.parent_path();
-  std::error_code ec;
-  if (!fs::is_directory(dir, ec)) {
-    throw Error("cannot write " + quoted(path) + ": directory " + quoted(dir.string()) +
-                (fs::exists(dir, ec) ? " is not a directory" : " does not exist"));
+// Longest temporary path the signal-safe table holds (PATH_MAX on Linux).
+constexpr size_t kMaxTempPathBytes = 4096;
+
+// A slot of the table of temporary files in flight. States: free, being filled, registered,
+// claimed by the signal handler (which then owns the path and never gives it back).
+enum TempSlotState : int { kSlotFree, kSlotFilling, kSlotRegistered, kSlotClaimed };
+struct TempSlot {
+  std::atomic<int> state{kSlotFree};
+  char path[kMaxTempPathBytes];
+};
+static_assert(std::atomic<int>::is_always_lock_free, "the signal handler reads the states");
+// The one mutable global of glint: a signal handler has no other way to find the files.
+TempSlot g_temp_slots[kMaxTempFiles];
+
+// The slot now holding `path`, or -1 (no free slot or a path too long).
+int register_temp(const std::string& path) {
+  if (path.size() >= kMaxTempPathBytes) return -1;
+  for (int i = 0; i < kMaxTempFiles; ++i) {
+    int expected = kSlotFree;
+    if (!g_temp_slots[i].state.compare_exchange_strong(expected, kSlotFilling)) continue;
+    std::memcpy(g_temp_slots[i].path, path.c_str(), path.size() + 1);
+    g_temp_slots[i].state.store(kSlotRegistered);
+    return i;
   }
-  std::string prefix = ".";  // appended, not `"." + s`: GCC 12 warns falsely on that
-  prefix += p.stem().string();
-  prefix += ".tmp-" + std::to_string(::getpid()) + "-";
-  for (int n = 0; n < kMaxTempAttempts; ++n) {
-    const std::string tmp = (dir / (prefix + std::to_string(n) + p.extension().string())).string();
-    const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
-    if (fd >= 0) {
-      ::close(fd);
-      return tmp;
-    }
-    if (errno != EEXIST) {
-      const std::string reason = std::generic_category().message(errno);
-      throw Error("cannot write " + quoted(path) + ": cannot create a temporary file in " +
-                  quoted(dir.string()) + ": " + reason);
-    }
-  }
-  throw Error("cannot write " + quoted(path) + ": no free temporary file name in " +
-              quoted(dir.string()));
+  return -1;
 }
 
-// Removes the temporary file unless released.
+void unregister_temp(int slot) {
+  if (slot < 0) return;
+  int expected = kSlotRegistered;
+  // Fails only when the handler claimed it: the process is exiting and the handler unlinks.
+  g_temp_slots[slot].state.compare_exchange_strong(expected, kSlotFree);
+}
+
+// A temporary file next to the destination, registered for the signal handler from before it
+// exists until after the rename; removed and unregistered unless released.
 class TempFile {
  public:
-  explicit TempFile(std::string path) : m_path(std::move(path)) {}
+  TempFile() = default;
   ~TempFile() {
     if (!m_path.empty()) {
       std::error_code ec;
       fs::remove(m_path, ec);
     }
+    unregister_temp(m_slot);
   }
   TempFile(const TempFile&) = delete;
   TempFile& operator=(const TempFile&) = delete;
+
+  // Creates (O_EXCL) a free name "dir/.name.tmp-<pid>-<n>.ext", keeping the extension so that
+  // OIIO picks the same format. Returns why not, or empty.
+  std::string create(const std::string& path) {
+    const fs::path dir =
+        fs::path(path).parent_path().empty() ? fs::path(".") : fs::path(path).parent_path();
+    std::error_code ec;
+    if (!fs::is_directory(dir, ec)) {
+      return "directory " + quoted(dir.string()) +
+             (fs::exists(dir, ec) ? " is not a directory" : " does not exist");
+    }
+    for (int n = 0; n < kMaxTempAttempts; ++n) {
+      const std::string tmp = temp_path_for(path, long(::getpid()), n);
+      const int slot = register_temp(tmp);
+      if (slot < 0) {
+        return "more than " + std::to_string(kMaxTempFiles) +
+               " files are being written at once (or the path is too long)";
+      }
+      const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+      if (fd >= 0) {
+        ::close(fd);
+        m_path = tmp;
+        m_slot = slot;
+        return {};
+      }
+      const int err = errno;
+      unregister_temp(slot);
+      if (err != EEXIST) {
+        return "cannot create a temporary file in " + quoted(dir.string()) + ": " +
+               std::generic_category().message(err);
+      }
+    }
+    return "no free temporary file name in " + quoted(dir.string());
+  }
+
   const std::string& path() const { return m_path; }
-  void release() { m_path.clear(); }
+  // After the rename: nothing left to remove.
+  void release() {
+    m_path.clear();
+    unregister_temp(m_slot);
+    m_slot = -1;
+  }
 
  private:
   std::string m_path;
+  int m_slot = -1;
 };
 
-// The object's error, else OIIO's global one (create/open failures leave it there).
-template <typename T>
-std::string oiio_error(const T* object) {
-  std::string e = object ? object->geterror() : std::string();
-  if (e.empty()) e = OIIO::geterror();
-  while (!e.empty() && (e.back() == '\n' || e.back() == ' ')) e.pop_back();
-  return e.empty() ? "unknown OpenImageIO error" : e;
-}
-
-PixelType pixel_type_of(OIIO::TypeDesc t) {
-  if (t == OIIO::TypeDesc::UINT8) return PixelType::uint8;
-  if (t == OIIO::TypeDesc::UINT16) return PixelType::uint16;
-  if (t == OIIO::TypeDesc::HALF) return PixelType::half;
-  return PixelType::float32;  // float, and anything glint does not write
-}
-
-std::unique_ptr<OIIO::ImageInput> open_input(const std::string& path) {
+// Renames the finished temporary file onto `path`; returns why not, or empty.
+std::string commit(TempFile& tmp, const std::string& path) {
   std::error_code ec;
-  if (!fs::exists(path, ec)) throw Error("cannot read " + quoted(path) + ": no such file");
-  auto in = OIIO::ImageInput::open(path);
-  if (!in) throw Error("cannot read " + quoted(path) + ": " + oiio_error(in.get()));
-  return in;
+  fs::rename(tmp.path(), path, ec);
+  if (ec) return "cannot rename " + quoted(tmp.path()) + " to it: " + ec.message();
+  tmp.release();
+  return {};
 }
 
 }  // namespace
 
+std::string lowercase_extension(const std::string& path) {
+  std::string ext = fs::path(path).extension().string();
+  for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
+  return ext;
+}
+
+ImageFormat image_format(const std::string& path) {
+  const std::string ext = lowercase_extension(path);
+  if (ext == ".exr") return Format::exr;
+  if (ext == ".png") return Format::png;
+  if (ext == ".tif" || ext == ".tiff") return Format::tiff;
+  if (ext == ".jpg" || ext == ".jpeg") return Format::jpeg;
+  return Format::unknown;
+}
+
+const char* format_name(ImageFormat f) {
+  switch (f) {
+    case Format::exr:
+      return "EXR";
+    case Format::png:
+      return "PNG";
+    case Format::tiff:
+      return "TIFF";
+    case Format::jpeg:
+      return "JPEG";
+    case Format::unknown:
+      break;
+  }
+  return "unknown";
+}
+
 bool is_supported_extension(const std::string& path) {
-  return format_of(path) != Format::unknown;
+  return image_format(path) != Format::unknown;
 }
 
 std::vector<int> supported_bit_depths(const std::string& path) {
-  switch (format_of(path)) {
+  switch (image_format(path)) {
     case Format::exr:
       return {16, 32};
     case Format::png:
@@ -246,7 +288,7 @@ std::vector<int> supported_bit_depths(const std::string& path) {
 }
 
 std::optional<PixelType> pixel_type_for_bits(const std::string& path, int bits) {
-  const Format f = format_of(path);
+  const Format f = image_format(path);
   if (f == Format::unknown) return std::nullopt;
   if (bits == 0) return default_pixel_type(path);
   const PixelType t = f == Format::exr ? (bits == 16 ? PixelType::half : PixelType::float32)
@@ -257,7 +299,7 @@ std::optional<PixelType> pixel_type_for_bits(const std::string& path, int bits) 
 }
 
 PixelType default_pixel_type(const std::string& path) {
-  switch (format_of(path)) {
+  switch (image_format(path)) {
     case Format::exr:
       return PixelType::half;
     case Format::png:
@@ -267,7 +309,7 @@ PixelType default_pixel_type(const std::string& path) {
     case Format::unknown:
       break;
   }
-  throw_unsupported(path);
+  throw Error("cannot write " + quoted(path) + ": " + kUnsupported);
 }
 
 const char* to_string(PixelType type) {
@@ -284,14 +326,18 @@ const char* to_string(PixelType type) {
   return "?";
 }
 
-void write_image(const std::string& path, const FloatImage& img, const WriteOptions& options) {
-  const Format format = format_of(path);
-  if (format == Format::unknown) throw_unsupported(path);
+namespace {
+
+// Writes the file; returns why it could not ("cannot write PATH: " follows), or empty.
+std::string write_file(const std::string& path, const FloatImage& img,
+                       const WriteOptions& options) {
+  const Format format = image_format(path);
+  if (format == Format::unknown) return kUnsupported;
   if (!type_allowed(format, options.type)) {
-    throw Error("cannot write " + quoted(path) + ": " + format_name(format) + " cannot store " +
-                to_string(options.type) + " pixels (use " + allowed_types(format) + ")");
+    return std::string(format_name(format)) + " cannot store " + to_string(options.type) +
+           " pixels (use " + allowed_types(format) + ")";
   }
-  validate(path, img);
+  if (std::string reason = invalid_reason(img); !reason.empty()) return reason;
 
   OIIO::ImageSpec spec;
   std::vector<float> float_data;  // EXR: the image as is
@@ -313,8 +359,8 @@ void write_image(const std::string& path, const FloatImage& img, const WriteOpti
     for (int k = 0; k < 3; ++k) {
       const auto it = std::find(img.channel_names.begin(), img.channel_names.end(), names[k]);
       if (it == img.channel_names.end()) {
-        throw Error("cannot write " + quoted(path) + ": " + format_name(format) +
-                    " output needs channels R, G and B; the image has no " + quoted(names[k]));
+        return std::string(format_name(format)) +
+               " output needs channels R, G and B; the image has no " + quoted(names[k]);
       }
       index[k] = int(it - img.channel_names.begin());
     }
@@ -332,61 +378,98 @@ void write_image(const std::string& path, const FloatImage& img, const WriteOpti
   }
   spec.attribute("Software", std::string("glint ") + kVersion);
   for (const auto& [key, value] : options.metadata) {
-    if (key.empty()) throw Error("cannot write " + quoted(path) + ": metadata with an empty name");
+    if (key.empty()) return "metadata with an empty name";
     spec.attribute(key, value);
   }
 
-  TempFile tmp(reserve_temp(path));
+  TempFile tmp;
+  if (std::string reason = tmp.create(path); !reason.empty()) return reason;
   auto out = OIIO::ImageOutput::create(tmp.path());
-  if (!out) throw Error("cannot write " + quoted(path) + ": " + oiio_error(out.get()));
-  if (!out->open(tmp.path(), spec)) {
-    throw Error("cannot write " + quoted(path) + ": " + oiio_error(out.get()));
-  }
+  if (!out) return oiio_error(out.get());
+  if (!out->open(tmp.path(), spec)) return oiio_error(out.get());
   const bool wrote = out->write_image(data_type, data);
   const bool closed = out->close();
-  if (!wrote || !closed) {
-    throw Error("cannot write " + quoted(path) + ": " + oiio_error(out.get()));
-  }
+  if (!wrote || !closed) return oiio_error(out.get());
   out.reset();
-  std::error_code ec;
-  fs::rename(tmp.path(), path, ec);
-  if (ec) {
-    throw Error("cannot write " + quoted(path) + ": cannot rename " + quoted(tmp.path()) +
-                " to it: " + ec.message());
-  }
-  tmp.release();
+  return commit(tmp, path);
 }
 
-FloatImage read_image(const std::string& path) {
-  auto in = open_input(path);
-  const OIIO::ImageSpec& spec = in->spec();
-  FloatImage img;
-  img.width = spec.width;
-  img.height = spec.height;
-  img.channel_names = spec.channelnames;
-  img.pixels.resize(size_t(spec.width) * size_t(spec.height) * size_t(spec.nchannels));
-  if (!in->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, img.pixels.data())) {
-    throw Error("cannot read " + quoted(path) + ": " + oiio_error(in.get()));
-  }
-  in->close();
-  return img;
-}
-
-ImageFileInfo read_image_info(const std::string& path) {
-  auto in = open_input(path);
-  const OIIO::ImageSpec& spec = in->spec();
-  ImageFileInfo info;
-  info.width = spec.width;
-  info.height = spec.height;
-  info.channel_names = spec.channelnames;
-  info.type = pixel_type_of(spec.channelformats.empty() ? spec.format : spec.channelformats[0]);
-  for (const OIIO::ParamValue& p : spec.extra_attribs) {
-    if (p.type() == OIIO::TypeDesc::STRING) {
-      info.metadata.emplace_back(p.name().string(), p.get_string());
+std::string write_bytes(const std::string& path, const std::string& bytes) {
+  TempFile tmp;
+  if (std::string reason = tmp.create(path); !reason.empty()) return reason;
+  const int fd = ::open(tmp.path().c_str(), O_WRONLY | O_TRUNC | O_CLOEXEC);
+  if (fd < 0) return std::generic_category().message(errno);
+  size_t done = 0;
+  while (done < bytes.size()) {
+    const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) {
+      const int err = errno;
+      ::close(fd);
+      return std::generic_category().message(err);
     }
+    done += size_t(n);
   }
-  in->close();
-  return info;
+  if (::close(fd) != 0) return std::generic_category().message(errno);
+  return commit(tmp, path);
+}
+
+}  // namespace
+
+bool write_image(const std::string& path, const FloatImage& img, const WriteOptions& options,
+                 Diagnostics& diags, FileLoc loc) {
+  const std::string reason = write_file(path, img, options);
+  if (reason.empty()) return true;
+  diags.error(loc, "cannot write " + quoted(path) + ": " + reason);
+  return false;
+}
+
+void write_image(const std::string& path, const FloatImage& img, const WriteOptions& options) {
+  Diagnostics diags;
+  if (!write_image(path, img, options, diags)) throw Error(diags.items().front().message);
+}
+
+bool write_file_atomic(const std::string& path, const std::string& bytes, Diagnostics& diags,
+                       FileLoc loc) {
+  const std::string reason = write_bytes(path, bytes);
+  if (reason.empty()) return true;
+  diags.error(loc, "cannot write " + quoted(path) + ": " + reason);
+  return false;
+}
+
+void remove_temp_files_in_flight() noexcept {
+  for (TempSlot& slot : g_temp_slots) {
+    int expected = kSlotRegistered;
+    if (slot.state.compare_exchange_strong(expected, kSlotClaimed)) ::unlink(slot.path);
+  }
+}
+
+std::string temp_path_for(const std::string& path, long pid, int n) {
+  const fs::path p(path);
+  std::string name = ".";  // appended, not `"." + s`: GCC 12 warns falsely on that
+  name += p.stem().string();
+  name += ".tmp-" + std::to_string(pid) + "-" + std::to_string(n) + p.extension().string();
+  return (p.parent_path() / name).string();
+}
+
+int remove_stale_temp_files(const std::string& dir) {
+  // temp_path_for's names: "." STEM ".tmp-" PID "-" N EXT, EXT a dot and no other dot.
+  static const std::regex kTempName(R"(\.(.+)\.tmp-([0-9]{1,9})-([0-9]{1,9})(\.[^.]*)?)");
+  int removed = 0;
+  std::error_code ec;
+  fs::directory_iterator it(dir.empty() ? fs::path(".") : fs::path(dir), ec);
+  for (; !ec && it != fs::directory_iterator(); it.increment(ec)) {
+    const std::string name = it->path().filename().string();
+    std::smatch m;
+    // The cheap test first: a batch calls this once per job on folders of finished images.
+    if (name.find(".tmp-") == std::string::npos || !std::regex_match(name, m, kTempName)) continue;
+    const long pid = std::stol(m[2].str());
+    if (pid == long(::getpid()) || pid <= 0) continue;
+    if (::kill(pid_t(pid), 0) == 0 || errno == EPERM) continue;  // alive (or another user's)
+    std::error_code rm;
+    if (fs::is_regular_file(it->symlink_status(rm)) && fs::remove(it->path(), rm)) ++removed;
+  }
+  return removed;
 }
 
 }  // namespace glint::io

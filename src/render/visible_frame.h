@@ -19,8 +19,7 @@ struct ObjectRange {
   uint32_t vertex_count = 0;
   uint32_t first_triangle = 0;
   uint32_t triangle_count = 0;
-  // How the object's normals reach eye space (for face normals, made only where flat
-  // shading asks for them).
+  // How the object's normals reach eye space.
   mat3 normal_matrix{1.0f};  // inverse transpose of the model-view
   float rescale = 1.0f;      // GL_RESCALE_NORMAL factor
   NormalsPolicy normals = NormalsPolicy::normalize;
@@ -29,7 +28,7 @@ struct ObjectRange {
 // What must be equal between two scenes for visibility to be reusable.
 struct GeometryKey {
   struct ObjectKey {
-    std::shared_ptr<const geom::Mesh> mesh;  // kept alive for the comparison
+    std::shared_ptr<const geom::Mesh> mesh;  // kept alive for the comparison and face normals
     mat4 model;
     CullMode cull;
     NormalsPolicy normals;

@@ -1,8 +1,8 @@
-// Writes and reads image files with OpenImageIO. The format comes from the extension: EXR keeps
-// every channel as half or float; PNG, TIFF and JPEG get the R, G, B channels only, quantised
-// like OIIO does (NaN -> 0, else clamp(roundf(x * max))). Writes are atomic: a temporary file
-// in the destination's directory, then a rename. Does not colour-convert; pixels are written
-// as given.
+// Writes image files with OpenImageIO (io/image_reader.h reads them). The format comes from the
+// extension: EXR keeps every channel as half or float; PNG, TIFF and JPEG get the R, G, B channels
+// only, quantised like OIIO does (NaN -> 0, else clamp(roundf(x * max))). Writes are atomic: a
+// temporary file in the destination's directory, then a rename. Does not colour-convert; pixels are
+// written as given.
 #pragma once
 
 #include <optional>
@@ -10,11 +10,23 @@
 #include <utility>
 #include <vector>
 
+#include "glint/core/diagnostic.h"
+#include "glint/core/file_loc.h"
 #include "glint/core/image.h"
 
 namespace glint::io {
 
 enum class PixelType { uint8, uint16, half, float32 };
+
+enum class ImageFormat { png, exr, tiff, jpeg, unknown };
+
+// The extension of `path` with its dot, lower-cased (".png"); empty when it has none. The one
+// place glint lower-cases an extension.
+std::string lowercase_extension(const std::string& path);
+// The format a path's extension names: .png, .exr, .tif/.tiff, .jpg/.jpeg in any case.
+ImageFormat image_format(const std::string& path);
+// "PNG", "EXR", "TIFF", "JPEG", "unknown"
+const char* format_name(ImageFormat format);
 
 struct WriteOptions {
   PixelType type = PixelType::half;
@@ -41,22 +53,36 @@ const char* to_string(PixelType type);
 //   PNG, JPEG, TIFF: R, G, B (looked up by name), no alpha. PNG's writer would quantise
 //     premultiplied values and un-premultiply in integers; TIFF drops alpha too so that every
 //     8/16-bit format holds the same display-encoded RGB.
-// Valid types: EXR half/float32, PNG and TIFF uint8/uint16, JPEG uint8. Throws glint::Error
-// (naming the path) for an invalid combination, a malformed image, or a failed write; on
-// failure no file is created and an existing destination is untouched.
+// Valid types: EXR half/float32, PNG and TIFF uint8/uint16, JPEG uint8. An invalid
+// combination, a malformed image or a failed write is an error (naming the path) at `loc` in
+// `diags`, and returns false; on failure no file is created and an existing destination is
+// untouched.
+bool write_image(const std::string& path, const FloatImage& img, const WriteOptions& options,
+                 Diagnostics& diags, FileLoc loc = kNoLoc);
+// The same for tools and tests without Diagnostics: throws glint::Error with the message.
 void write_image(const std::string& path, const FloatImage& img, const WriteOptions& options);
 
-// Reads every channel as float (integer files scaled to 0..1). Throws glint::Error.
-FloatImage read_image(const std::string& path);
+// Writes `bytes` to `path` atomically (temporary file, then rename), like write_image: for
+// reports and manifests. An error (naming the path) at `loc` in `diags` and false on failure.
+bool write_file_atomic(const std::string& path, const std::string& bytes, Diagnostics& diags,
+                       FileLoc loc = kNoLoc);
 
-// What a file stores, without the pixels: for tests and tools.
-struct ImageFileInfo {
-  int width = 0;
-  int height = 0;
-  std::vector<std::string> channel_names;
-  PixelType type = PixelType::float32;                        // of the first channel
-  std::vector<std::pair<std::string, std::string>> metadata;  // the string attributes
-};
-ImageFileInfo read_image_info(const std::string& path);
+// Temporary files of writes in flight, for a signal handler: every write registers its
+// temporary path before creating it and unregisters it after the rename, in a fixed table of
+// kMaxTempFiles slots (a write finding no free slot fails with a diagnostic).
+// remove_temp_files_in_flight unlinks every registered path and is async-signal-safe (atomics
+// and unlink only): call it from a SIGINT/SIGTERM handler before _exit.
+inline constexpr int kMaxTempFiles = 64;  // concurrent writes: one per batch job, -j <= 64
+void remove_temp_files_in_flight() noexcept;
+
+// glint's temporary name for `path`, attempt `n`, in process `pid`: "DIR/.STEM.tmp-PID-N.EXT".
+std::string temp_path_for(const std::string& path, long pid, int n);
+// Removes the temporary files that a killed glint left in `dir`: names matching the pattern of
+// temp_path_for exactly whose PID is no live process. Returns how many it removed; a
+// directory that cannot be read removes nothing.
+int remove_stale_temp_files(const std::string& dir);
 
 }  // namespace glint::io
+
+// Callers that write images and read them back (tests, tools) get the reader with the writer.
+#include "glint/io/image_reader.h"  // IWYU pragma: export

@@ -176,17 +176,19 @@ TEST(Cli, CheckReportsEveryFile) {
   EXPECT_NE(r.err.find("bad.glint:2:"), std::string::npos) << r.err;
 }
 
-TEST(Cli, CheckValidatesOutputColourNamesAtTheBlock) {
+// At the misspelled string, with the suggestion and the choices on the hint line.
+TEST(Cli, CheckValidatesOutputColourNamesAtTheString) {
   const fs::path d = scratch("outnames");
   write(d / "o.glint", std::string(kTiny) + "output { display \"sRGB\"  view \"Standrd\" }\n");
   const Outcome r = glint("check " + (d / "o.glint").string());
   EXPECT_EQ(r.code, 2);
   EXPECT_EQ(r.err, (d / "o.glint").string() +
-                       ":6:1: error: unknown view \"Standrd\" in embedded glint config for "
-                       "display \"sRGB\"; did you mean \"Standard\"? valid views: \"Standard\", "
-                       "\"ACES 1.0 - SDR Video\", \"Raw\"\n"
+                       ":6:31: error: unknown view \"Standrd\" in embedded glint config for "
+                       "display \"sRGB\"\n"
                        "    6 | output { display \"sRGB\"  view \"Standrd\" }\n"
-                       "      | ^~~~~~\n");
+                       "      |                               ^~~~~~~~~\n"
+                       "hint: did you mean \"Standard\"? valid views: \"Standard\", "
+                       "\"ACES 1.0 - SDR Video\", \"Raw\"\n");
   EXPECT_EQ(glint("render -q " + (d / "o.glint").string() + " -o " + (d / "x.png").string()).code,
             2);
   EXPECT_FALSE(fs::exists(d / "x.png"));
@@ -222,6 +224,32 @@ TEST(Cli, UnknownFormatAndBadDepthAreUsageErrors) {
   EXPECT_EQ(r.code, 2);
   EXPECT_NE(r.err.find("Nope"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(d / "x.png"));
+}
+
+// A failed -o does not abandon the others: each is attempted, the failure reported, exit 1.
+TEST(Cli, EveryOutputIsAttemptedAndReported) {
+  const fs::path d = scratch("every");
+  write(d / "tiny.glint", kTiny);
+  const std::string bad = (d / "no" / "a.png").string();
+  const Outcome r = glint("render " + (d / "tiny.glint").string() + " -o " + bad + " -o " +
+                          (d / "b.png").string());
+  EXPECT_EQ(r.code, 1);
+  EXPECT_EQ(r.err, "glint: error: cannot write \"" + bad + "\": no directory \"" +
+                       (d / "no").string() + "\"\n");
+  EXPECT_EQ(r.out, "wrote " + (d / "b.png").string() + "\n");
+  EXPECT_TRUE(fs::exists(d / "b.png"));
+}
+
+TEST(Cli, WerrorIsAcceptedByRenderAndCheck) {
+  const fs::path d = scratch("werror");
+  write(d / "tiny.glint", kTiny);
+  EXPECT_EQ(glint("check --werror " + (d / "tiny.glint").string()).code, 0);
+  EXPECT_EQ(
+      glint("render --werror -q " + (d / "tiny.glint").string() + " -o " + (d / "x.png").string())
+          .code,
+      0);
+  EXPECT_NE(glint("render --help").out.find("--werror"), std::string::npos);
+  EXPECT_NE(glint("check --help").out.find("--werror"), std::string::npos);
 }
 
 TEST(Cli, DebugLayersInExr) {
