@@ -44,6 +44,19 @@ struct BatchArgs {
   RenderFlags flags;
 };
 
+struct SweepArgs {
+  std::string scene;
+  std::vector<std::string> params;  // --param NAME=VALUES, may repeat
+  bool zip = false;
+  std::string pattern;                 // -o; empty: the default pattern (SPEC, "sweep")
+  std::string sheet;                   // --sheet FILE
+  std::vector<std::string> manifests;  // --manifest FILE.csv|FILE.json, may repeat
+  int jobs = 1;                        // -j
+  bool force = false;                  // render up-to-date frames too
+  bool no_reshade = false;             // render every frame fully
+  RenderFlags flags;
+};
+
 struct CheckArgs {
   std::vector<std::string> scenes;
   std::vector<std::string> sets;
@@ -59,6 +72,7 @@ struct DepsArgs {
 
 int run_render(const RenderArgs& args);
 int run_batch(const BatchArgs& args);
+int run_sweep(const SweepArgs& args);  // sweep_command.cpp
 int run_check(const CheckArgs& args);
 int run_deps(const DepsArgs& args);
 

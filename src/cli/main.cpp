@@ -122,6 +122,37 @@ int main(int argc, char** argv) {
       ->type_name("K/N");
   add_render_flags(batch, b.flags);
 
+  SweepArgs s;
+  CLI::App* sweep = app.add_subcommand(
+      "sweep",
+      "Render a scene once per parameter value: a grid or a zip, a contact sheet, a "
+      "manifest");
+  sweep->add_option("scene", s.scene, "Scene file (.glint)")->required();
+  one_per_use(sweep->add_option("--param", s.params,
+                                "Sweep a scene parameter: NAME=1,5,10 (a list), NAME=1:128:8 "
+                                "(8 values, linear), NAME=1:128:log8 (log); may repeat: a grid, "
+                                "the first slowest"))
+      ->type_name("NAME=VALUES")
+      ->required();
+  sweep->add_flag("--zip", s.zip, "Pair the k-th values of every --param instead of a grid");
+  sweep
+      ->add_option("-o,--output", s.pattern,
+                   "Output pattern: {NAME}, {scene}, {#} (frame index, zero-padded), #### "
+                   "(default: the output block's file with _{#}, else {scene}_{#}.png)")
+      ->type_name("PATTERN");
+  sweep->add_option("--sheet", s.sheet, "Also write a contact sheet of every frame")
+      ->type_name("FILE");
+  one_per_use(sweep->add_option("--manifest", s.manifests,
+                                "Also write the frames' values and files (.csv or .json; may "
+                                "repeat)"))
+      ->type_name("FILE");
+  sweep->add_option("-j,--jobs", s.jobs, "Frames rendered at once (they share the threads)")
+      ->check(CLI::Range(1, 64));
+  sweep->add_flag("--force", s.force, "Render up-to-date frames too");
+  sweep->add_flag("--no-reshade", s.no_reshade,
+                  "Rasterize every frame instead of re-shading shading-only changes");
+  add_render_flags(sweep, s.flags);
+
   CheckArgs c;
   CLI::App* check = app.add_subcommand("check", "Parse and validate scenes without rendering");
   check->add_option("scenes", c.scenes, "Scene files")->required();
@@ -156,15 +187,16 @@ int main(int argc, char** argv) {
   glint::color::silence_ocio_logging();
   install_interrupt_handler();
   try {
-    if (*render || *batch) {
-      RenderFlags& f = *render ? r.flags : b.flags;
-      finish_render_flags(*render ? render : batch, f);
+    if (*render || *batch || *sweep) {
+      CLI::App* cmd = *render ? render : *batch ? batch : sweep;
+      RenderFlags& f = *render ? r.flags : *batch ? b.flags : s.flags;
+      finish_render_flags(cmd, f);
       // oneTBB caps workers at the core count and warns about larger requests; --threads N
       // asks for N, and the image is the same at any N, so allow it quietly.
       const tbb::global_control workers(
           tbb::global_control::max_allowed_parallelism,
           size_t(std::max(f.threads, tbb::info::default_concurrency())));
-      return *render ? run_render(r) : run_batch(b);
+      return *render ? run_render(r) : *batch ? run_batch(b) : run_sweep(s);
     }
     if (*deps) return run_deps(d);
     c.verbosity = *cq ? Verbosity::quiet : Verbosity::normal;
