@@ -406,14 +406,17 @@ class SweepRunner {
     if (plan.linear) {
       w.metadata.push_back({"glint:colorspace", m_pipeline->linear_source()});
       ok = io::write_image(r.file, image, w, work.diags, plan.loc);
+      add_time(m_result.timings.write, ms_since(t_write));
       if (m_sheet_plan) m_sheet_processor->apply(image);
     } else {
       processor->apply(image);
+      add_time(m_result.timings.colour, ms_since(t_write));
+      const auto t_file = Clock::now();
       w.metadata.push_back({"glint:output_transform", processor->label()});
       ok = io::write_image(r.file, image, w, work.diags, plan.loc);
+      add_time(m_result.timings.write, ms_since(t_file));
     }
     if (m_sheet_plan) add_cell(i, image);
-    add_time(m_result.timings.write, ms_since(t_write));
     r.status = ok ? OutputStatus::written : OutputStatus::failed;
     if (!ok) r.path = FramePath::failed;
   }

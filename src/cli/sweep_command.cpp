@@ -82,9 +82,10 @@ void print_verbose(const batch::SweepJob& job, const batch::SweepResult& r) {
   if (!failed.empty()) std::printf("%s: failed\n", index_ranges(failed).c_str());
   const batch::SweepTimings& t = r.timings;
   std::printf(
-      "time: parse %.1f ms, build %.1f ms, render %.1f ms, re-shade %.1f ms, write %.1f ms, "
-      "sheet %.1f ms, total %.1f ms (build, render, re-shade and write summed over frames)\n",
-      t.parse, t.build, t.render, t.reshade, t.write, t.sheet, t.total);
+      "time: parse %.1f ms, build %.1f ms, render %.1f ms, re-shade %.1f ms, colour %.1f ms, "
+      "write %.1f ms, sheet %.1f ms, total %.1f ms (all but parse, sheet and total summed over "
+      "frames)\n",
+      t.parse, t.build, t.render, t.reshade, t.colour, t.write, t.sheet, t.total);
 }
 
 }  // namespace

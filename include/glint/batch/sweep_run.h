@@ -65,7 +65,8 @@ struct SweepTimings {  // milliseconds
   double build = 0;    // building every frame's scene, summed
   double render = 0;   // full renders, summed
   double reshade = 0;  // re-shading, summed
-  double write = 0;    // colour transform and file writes of the frames, summed
+  double colour = 0;   // colour transforms of the frames, summed
+  double write = 0;    // encoding and writing the frames' files, summed
   double sheet = 0;    // the contact sheet, made and written
   double total = 0;    // wall time of run_sweep
 };
