@@ -8,15 +8,12 @@
 #include <filesystem>
 
 #include "glint/io/image_reader.h"
+#include "support/image_compare.h"
 
 namespace glint {
 namespace {
 
 namespace fs = std::filesystem;
-
-// Every channel within one 8-bit code value, and at most 0.1% of the pixels different.
-constexpr float kMaxChannelDiff = 1.0f / 255.0f + 1e-6f;
-constexpr double kMaxDifferingFraction = 0.001;
 
 TEST(GltfGolden, TruckRenderedDirectlyMatchesReference) {
   const fs::path src(GLINT_SOURCE_DIR);
@@ -31,20 +28,12 @@ TEST(GltfGolden, TruckRenderedDirectlyMatchesReference) {
   ASSERT_EQ(got.width, want.width);
   ASSERT_EQ(got.height, want.height);
   ASSERT_EQ(got.channels(), want.channels());
-  const size_t c = size_t(got.channels());
-  size_t differing = 0;
-  float worst = 0.0f;
-  for (size_t p = 0; p < size_t(got.width) * size_t(got.height); ++p) {
-    bool differs = false;
-    for (size_t k = 0; k < c; ++k) {
-      const float d = std::abs(got.pixels[p * c + k] - want.pixels[p * c + k]);
-      worst = std::max(worst, d);
-      differs = differs || d > 0.0f;
-    }
-    differing += differs ? 1 : 0;
-  }
-  EXPECT_LE(worst, kMaxChannelDiff);
-  EXPECT_LE(double(differing), kMaxDifferingFraction * got.width * got.height) << differing;
+  // Every channel within one 8-bit code value, and at most 0.1% of the pixels different.
+  const test::ImageDifference diff = test::compare_images(got, want);
+  EXPECT_LE(diff.worst, test::kGoldenMaxChannelDiff);
+  EXPECT_LE(double(diff.differing), test::kGoldenMaxDifferingFraction * got.width * got.height)
+      << diff.differing;
+  const size_t c = size_t(want.channels());
   // The image is not empty: the truck covers a good part of the frame.
   size_t lit = 0;
   for (size_t p = 0; p < size_t(want.width) * size_t(want.height); ++p)
