@@ -1,15 +1,12 @@
 #!/usr/bin/env bash
 # Quick start, command 1: install dependencies, build glint (Release) and render every scene
-# under examples/ into out/ (PNG and EXR).
+# under examples/ into out/ (PNG; the debug-layers example also as an EXR and a strip).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
 cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
 cmake --build build -j"$(nproc)"
-mkdir -p out
-status=0
-for scene in examples/*.glint; do
-  name=$(basename "$scene" .glint)
-  ./build/glint render "$scene" -o "out/$name.png" -o "out/$name.exr" || status=1
-done
-exit $status
+# Every scene of examples/ (not the include-only files under examples/include/) as a PNG,
+# then the debug-layers example as an EXR with its layers and the strip made from them.
+./build/glint batch examples -o out -j 2
+bash scripts/debug_strip.sh build/glint out
