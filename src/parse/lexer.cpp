@@ -30,6 +30,10 @@ std::string describe(const Token& t) {
       return "']'";
     case TokenKind::equals:
       return "'='";
+    case TokenKind::expression:
+      return "expression " + t.text;
+    case TokenKind::dotdot:
+      return "'..'";
     case TokenKind::eof:
       return "end of file";
   }
@@ -46,6 +50,10 @@ bool is_ident_char(char c) {
 }
 bool is_digit(char c) {
   return c >= '0' && c <= '9';
+}
+// Characters that continue a value into an expression when glued to it: `2*$a`, `$i+1`.
+bool is_operator(char c) {
+  return c == '*' || c == '/' || c == '^' || c == '+' || c == '-';
 }
 
 class Lexer {
@@ -142,6 +150,8 @@ class Lexer {
         return single(TokenKind::rbracket);
       case '=':
         return single(TokenKind::equals);
+      case '(':
+        return lex_expression(t, start);
       case '"':
         return lex_string(t);
       case '$': {
@@ -155,6 +165,7 @@ class Lexer {
                         "write $NAME to use a parameter defined with `param NAME = VALUE`");
           return false;
         }
+        if (continues_expression()) return lex_expression(t, start);
         t.kind = TokenKind::param_ref;
         t.text = std::string(m_text.substr(name_start, m_pos - name_start));
         t.loc = loc_at(start, m_pos - start);
@@ -163,9 +174,26 @@ class Lexer {
       default:
         break;
     }
-    if (is_digit(c) || c == '-' || c == '+' || c == '.') return lex_number(t);
+    if (c == '.' && m_pos + 1 < m_text.size() && m_text[m_pos + 1] == '.') {
+      t.kind = TokenKind::dotdot;
+      t.loc = loc_at(start, 2);
+      m_pos += 2;
+      return true;
+    }
+    // `-$a`, `-(1+2)`: a sign before a parameter or a group is an operator.
+    if ((c == '-' || c == '+') && m_pos + 1 < m_text.size() &&
+        (m_text[m_pos + 1] == '$' || m_text[m_pos + 1] == '(')) {
+      return lex_expression(t, start);
+    }
+    if (is_digit(c) || c == '-' || c == '+' || c == '.') {
+      if (!lex_number(t)) return false;
+      if (continues_expression()) return lex_expression(t, start);
+      return true;
+    }
     if (is_ident_start(c)) {
       while (m_pos < m_text.size() && is_ident_char(m_text[m_pos])) ++m_pos;
+      // `sqrt(2)`: a function call starts an expression.
+      if (m_pos < m_text.size() && m_text[m_pos] == '(') return lex_expression(t, start);
       t.kind = TokenKind::identifier;
       t.text = std::string(m_text.substr(start, m_pos - start));
       t.loc = loc_at(start, m_pos - start);
@@ -173,6 +201,53 @@ class Lexer {
     }
     report_bad_character();
     return false;
+  }
+
+  // After a number or $name: an operator or `(` glued to it makes the value an expression.
+  bool continues_expression() const {
+    if (m_pos >= m_text.size()) return false;
+    const char c = m_text[m_pos];
+    return is_operator(c) || c == '(';
+  }
+
+  // An expression from `start` (SPEC.md 9, "Arithmetic"): bare (`2*$a`, no spaces) or a
+  // parenthesised group with anything but newlines, brackets, braces and quotes inside, glued to
+  // more of the same. Its text is checked by the builder, which knows the parameters.
+  bool lex_expression(Token& t, size_t start) {
+    size_t p = start;
+    int depth = 0;
+    while (p < m_text.size()) {
+      const char c = m_text[p];
+      if (c == '(') {
+        ++depth;
+      } else if (c == ')') {
+        if (depth == 0) break;
+        --depth;
+      } else if (c == '.' && p + 1 < m_text.size() && m_text[p + 1] == '.') {
+        break;  // `0..$n`
+      } else if (!(is_ident_char(c) || c == '.' || c == '$' || is_operator(c) ||
+                   (depth > 0 && (c == ' ' || c == '\t' || c == ',')))) {
+        break;
+      }
+      ++p;
+    }
+    std::string_view text = m_text.substr(start, p - start);
+    // `($a*30)deg`: an angle unit after the closing parenthesis applies to the whole.
+    ast::Unit unit = ast::Unit::none;
+    for (auto [suffix, u] : {std::pair{std::string_view(")deg"), ast::Unit::deg},
+                             std::pair{std::string_view(")rad"), ast::Unit::rad}}) {
+      if (text.size() > suffix.size() && text.substr(text.size() - suffix.size()) == suffix) {
+        unit = u;
+        text.remove_suffix(3);
+      }
+    }
+    t = Token{};
+    t.kind = TokenKind::expression;
+    t.loc = loc_at(start, text.size());
+    t.text = std::string(text);
+    t.unit = unit;
+    m_pos = p;
+    return true;
   }
 
   void report_bad_character() {
@@ -294,7 +369,9 @@ class Lexer {
     size_t int_digits = 0, frac_digits = 0;
     while (p < m_text.size() && is_digit(m_text[p])) ++p, ++int_digits;
     bool has_dot = false, has_exp = false;
-    if (p < m_text.size() && m_text[p] == '.') {
+    // `0..4` is a range: the number ends before the `..`.
+    const bool range = p + 1 < m_text.size() && m_text[p] == '.' && m_text[p + 1] == '.';
+    if (!range && p < m_text.size() && m_text[p] == '.') {
       has_dot = true;
       ++p;
       while (p < m_text.size() && is_digit(m_text[p])) ++p, ++frac_digits;
@@ -325,8 +402,8 @@ class Lexer {
     // A unit suffix follows without a space: 45deg, 0.7rad.
     size_t unit_start = p;
     while (p < m_text.size() && is_ident_char(m_text[p])) ++p;
-    // `1.2.3` and `1..2` are not numbers.
-    while (p < m_text.size() && (m_text[p] == '.' || is_digit(m_text[p]))) {
+    // `1.2.3` and `1.5..2` are not numbers.
+    while (!range && p < m_text.size() && (m_text[p] == '.' || is_digit(m_text[p]))) {
       bad = true;
       ++p;
     }

@@ -95,6 +95,7 @@ class FileParser {
       case TokenKind::number:
       case TokenKind::string:
       case TokenKind::param_ref:
+      case TokenKind::expression:
       case TokenKind::lbracket:
         return true;
       case TokenKind::identifier:
@@ -310,6 +311,11 @@ class FileParser {
       case TokenKind::param_ref:
         v.kind = ast::ValueKind::param_ref;
         break;
+      case TokenKind::expression:
+        v.kind = ast::ValueKind::expression;
+        v.unit = t.unit;
+        v.text_loc = t.loc;
+        break;
       case TokenKind::lbracket:
         return parse_vector(depth);
       default:
@@ -343,13 +349,14 @@ class FileParser {
           return v;
         case TokenKind::number:
         case TokenKind::param_ref:
+        case TokenKind::expression:
         case TokenKind::lbracket:
           v.elements.push_back(parse_value(depth + 1));
           continue;
         case TokenKind::identifier:
         case TokenKind::string:
           m_diags.error(t.loc, fmt::format("{} is not allowed in a vector", describe(t)),
-                        "vectors hold numbers, $parameters and vectors");
+                        "vectors hold numbers, $parameters, expressions and vectors");
           next();
           continue;
         default:

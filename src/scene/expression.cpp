@@ -67,16 +67,17 @@ struct SyntaxError {};
 
 class Parser {
  public:
-  Parser(std::string_view text, std::vector<ExpressionError>& errors)
-      : m_text(text), m_errors(errors) {}
+  Parser(std::string_view text, std::vector<ExpressionError>& errors, const ExpressionNames& names)
+      : m_text(text), m_errors(errors), m_names(names), m_what(names.what) {}
 
   // False when an error was reported.
-  bool run(std::vector<Instr>& code) {
+  bool run(std::vector<Instr>& code, bool& integer) {
     try {
       skip_space();
       if (m_pos == m_text.size()) {
-        syntax_error(m_pos, 1, "empty height expression",
-                     "write a formula in x and z, e.g. \"0.2*sin(3*x)\"");
+        syntax_error(m_pos, 1, fmt::format("empty {}", m_what),
+                     m_names.xz ? "write a formula in x and z, e.g. \"0.2*sin(3*x)\""
+                                : "write a number or a formula, e.g. (2*$base)");
       }
       expr(0);
       skip_space();
@@ -86,15 +87,15 @@ class Parser {
                        "unbalanced parentheses: \")\" has no matching \"(\" in height "
                        "expression");
         }
-        syntax_error(
-            m_pos, token_length(m_pos),
-            fmt::format("unexpected {} after a complete height expression", describe_at(m_pos)),
-            "is an operator (+ - * / ^) missing?");
+        syntax_error(m_pos, token_length(m_pos),
+                     fmt::format("unexpected {} after a complete {}", describe_at(m_pos), m_what),
+                     "is an operator (+ - * / ^) missing?");
       }
     } catch (const SyntaxError&) {
       return false;
     }
     code = std::move(m_code);
+    integer = m_integer;
     return !m_failed;
   }
 
@@ -152,7 +153,7 @@ class Parser {
     // The bound in expression.h guarantees this; a parser change that broke it would
     // otherwise overrun the evaluator's fixed stack.
     if (m_stack > kMaxExpressionStack) {
-      syntax_error(m_pos, 1, "internal: height expression needs too deep a stack");
+      syntax_error(m_pos, 1, fmt::format("internal: {} needs too deep a stack", m_what));
     }
   }
 
@@ -200,11 +201,15 @@ class Parser {
     skip_space();
     if (depth + 1 > kMaxExpressionDepth) {
       syntax_error(m_pos, 1,
-                   fmt::format("height expression nested more than {} deep", kMaxExpressionDepth));
+                   fmt::format("{} nested more than {} deep", m_what, kMaxExpressionDepth));
     }
     if (accept('-')) {
       unary(depth + 1);
       emit(Op::neg);
+      return;
+    }
+    if (accept('+')) {
+      unary(depth + 1);
       return;
     }
     primary(depth + 1);
@@ -218,19 +223,21 @@ class Parser {
   [[noreturn]] void missing_operand() {
     const size_t at = m_pos;
     if (at >= m_text.size()) {
-      syntax_error(at, 1, "height expression ends early: a number, variable or \"(\" must follow",
+      syntax_error(at, 1,
+                   fmt::format("{} ends early: a number, variable or \"(\" must follow", m_what),
                    m_pos > 0 ? fmt::format("complete the expression after \"{}\"",
                                            m_text.substr(last_non_space(at), 1))
                              : std::string());
     }
     const char c = m_text[at];
     if (c == ')') {
-      syntax_error(at, 1, "expected a number, variable or \"(\" before \")\" in height expression");
+      syntax_error(at, 1,
+                   fmt::format("expected a number, variable or \"(\" before \")\" in {}", m_what));
     }
-    syntax_error(
-        at, token_length(at), fmt::format("unexpected {} in height expression", describe_at(at)),
-        c == '+' || c == '*' || c == '/' || c == '^' || c == ',' ? "an operand is missing before it"
-                                                                 : "");
+    syntax_error(at, token_length(at), fmt::format("unexpected {} in {}", describe_at(at), m_what),
+                 c == '+' || c == '*' || c == '/' || c == '^' || c == ','
+                     ? "an operand is missing before it"
+                     : "");
   }
 
   // The token at `at` for a message: quoted when printable.
@@ -253,6 +260,8 @@ class Parser {
       number();
     } else if (is_ident_start(c)) {
       identifier(depth);
+    } else if (c == '$' && m_names.param) {
+      param();
     } else if (c == '(') {
       const size_t open = m_pos++;
       expr(depth);
@@ -266,13 +275,12 @@ class Parser {
   [[noreturn]] void close_expected(size_t open, size_t length, const std::string& what) {
     skip_space();
     if (m_pos >= m_text.size()) {
-      syntax_error(
-          open, length,
-          fmt::format("unbalanced parentheses: {} is never closed in height expression", what),
-          "add \")\"");
+      syntax_error(open, length,
+                   fmt::format("unbalanced parentheses: {} is never closed in {}", what, m_what),
+                   "add \")\"");
     }
     syntax_error(m_pos, token_length(m_pos),
-                 fmt::format("expected \")\" in height expression, found \"{}\"",
+                 fmt::format("expected \")\" in {}, found \"{}\"", m_what,
                              m_text.substr(m_pos, token_length(m_pos))),
                  "is an operator (+ - * / ^) missing?");
   }
@@ -283,9 +291,11 @@ class Parser {
     while (p < m_text.size() && is_digit(m_text[p])) ++p;
     if (p < m_text.size() && m_text[p] == '.') {
       ++p;
+      m_integer = false;
       while (p < m_text.size() && is_digit(m_text[p])) ++p;
     }
     if (p < m_text.size() && (m_text[p] == 'e' || m_text[p] == 'E')) {
+      m_integer = false;
       size_t q = p + 1;
       if (q < m_text.size() && (m_text[q] == '+' || m_text[q] == '-')) ++q;
       if (q < m_text.size() && is_digit(m_text[q])) {
@@ -293,8 +303,8 @@ class Parser {
         p = q;
       } else {
         syntax_error(start, token_length(start),
-                     fmt::format("malformed number \"{}\" in height expression",
-                                 m_text.substr(start, token_length(start))),
+                     fmt::format("malformed number \"{}\" in {}",
+                                 m_text.substr(start, token_length(start)), m_what),
                      "an exponent needs digits: 2e3, 1.5e-2");
       }
     }
@@ -302,8 +312,8 @@ class Parser {
     if (p < m_text.size() && (is_ident_char(m_text[p]) || m_text[p] == '.')) {
       const bool implicit = is_ident_start(m_text[p]);
       syntax_error(start, token_length(start),
-                   fmt::format("malformed number \"{}\" in height expression",
-                               m_text.substr(start, token_length(start))),
+                   fmt::format("malformed number \"{}\" in {}",
+                               m_text.substr(start, token_length(start)), m_what),
                    implicit
                        ? fmt::format("write {}*{} to multiply", m_text.substr(start, p - start),
                                      m_text.substr(p, token_length(p)))
@@ -313,8 +323,8 @@ class Parser {
     auto [end, ec] = std::from_chars(m_text.data() + start, m_text.data() + p, value);
     if (ec != std::errc() || end != m_text.data() + p || !std::isfinite(value)) {
       syntax_error(start, p - start,
-                   fmt::format("number \"{}\" is out of range in height expression",
-                               m_text.substr(start, p - start)));
+                   fmt::format("number \"{}\" is out of range in {}",
+                               m_text.substr(start, p - start), m_what));
     }
     m_pos = p;
     emit(Op::constant, value);
@@ -329,11 +339,12 @@ class Parser {
     const bool call = m_pos < m_text.size() && m_text[m_pos] == '(';
     m_pos = after_name;
     if (!call) {
-      if (name == "x") {
+      if (name == "x" && m_names.xz) {
         emit(Op::var_x);
-      } else if (name == "z") {
+      } else if (name == "z" && m_names.xz) {
         emit(Op::var_z);
       } else if (name == "pi") {
+        m_integer = false;
         emit(Op::constant, kPi);
       } else if (find_function(name)) {
         error(start, name.size(),
@@ -342,6 +353,17 @@ class Parser {
         emit(Op::constant, 0.0);
       } else {
         std::string hint;
+        if (!m_names.xz) {
+          const auto& params = m_names.param_names;
+          const bool is_param = std::find(params.begin(), params.end(), name) != params.end();
+          std::string best = suggest(name, Expression::function_names());
+          hint = is_param        ? fmt::format("did you mean \"${}\"?", name)
+                 : !best.empty() ? fmt::format("did you mean \"{}(...)\"?", best)
+                                 : "write parameters as $NAME; the only named constant is pi";
+          error(start, name.size(), fmt::format("unknown name \"{}\" in {}", name, m_what), hint);
+          emit(Op::constant, 0.0);
+          return;
+        }
         if (name == "y") {
           hint = "heightfields are y = f(x, z)";
         } else if (name == "X" || name == "Z") {
@@ -356,8 +378,7 @@ class Parser {
         } else {
           hint = "the variables are x and z, both in [-1, 1]; the constant is pi";
         }
-        error(start, name.size(), fmt::format("unknown variable \"{}\" in height expression", name),
-              hint);
+        error(start, name.size(), fmt::format("unknown variable \"{}\" in {}", name, m_what), hint);
         emit(Op::constant, 0.0);  // keep parsing, to report the rest of the errors
       }
       return;
@@ -373,8 +394,7 @@ class Parser {
                                    name, name)
                              : "the functions are: sin cos tan asin acos atan atan2 sqrt exp "
                                "log abs floor ceil min max pow";
-      error(start, name.size(), fmt::format("unknown function \"{}\" in height expression", name),
-            hint);
+      error(start, name.size(), fmt::format("unknown function \"{}\" in {}", name, m_what), hint);
     }
     accept('(');
     const size_t open = m_pos - 1;
@@ -402,8 +422,8 @@ class Parser {
     if (args != fn->arity) {
       error(
           start, m_pos - start,
-          fmt::format("\"{}\" takes {} argument{}, found {} in height expression", name, fn->arity,
-                      fn->arity == 1 ? "" : "s", args),
+          fmt::format("\"{}\" takes {} argument{}, found {} in {}", name, fn->arity,
+                      fn->arity == 1 ? "" : "s", args, m_what),
           fn->arity == 1 ? fmt::format("write {}(a)", name) : fmt::format("write {}(a, b)", name));
       for (int i = 0; i < std::min(args, keep); ++i) forget_operand();
       emit(Op::constant, 0.0);
@@ -412,24 +432,52 @@ class Parser {
     emit(fn->op);
   }
 
+  // `$NAME`, resolved now by the caller: the code holds its value as a constant.
+  void param() {
+    const size_t start = m_pos++;
+    while (m_pos < m_text.size() && is_ident_char(m_text[m_pos])) ++m_pos;
+    if (m_pos == start + 1) {
+      syntax_error(start, 1, fmt::format("expected a parameter name after '$' in {}", m_what),
+                   "write $NAME to use a parameter defined with `param NAME = VALUE`");
+    }
+    const std::string_view name = m_text.substr(start + 1, m_pos - start - 1);
+    std::optional<ExpressionParam> p = m_names.param(name, start, m_pos - start);
+    if (!p) {
+      m_failed = true;  // the caller reported it
+      emit(Op::constant, 0.0);
+      return;
+    }
+    m_integer = m_integer && p->integer;
+    emit(Op::constant, p->value);
+  }
+
   // After an error the code is never run, but the parse goes on to find more errors: stop
   // counting an operand so that the stack bound still holds.
   void forget_operand() { --m_stack; }
 
   std::string_view m_text;
   std::vector<ExpressionError>& m_errors;
+  const ExpressionNames& m_names;
+  std::string_view m_what;
   std::vector<Instr> m_code;
   size_t m_pos = 0;
   int m_stack = 0;
   bool m_failed = false;
+  bool m_integer = true;
 };
 
 }  // namespace
 
 std::optional<Expression> Expression::parse(std::string_view text,
                                             std::vector<ExpressionError>& errors) {
+  return parse(text, errors, ExpressionNames{});
+}
+
+std::optional<Expression> Expression::parse(std::string_view text,
+                                            std::vector<ExpressionError>& errors,
+                                            const ExpressionNames& names) {
   Expression e;
-  if (!Parser(text, errors).run(e.m_code)) return std::nullopt;
+  if (!Parser(text, errors, names).run(e.m_code, e.m_integer)) return std::nullopt;
   return e;
 }
 

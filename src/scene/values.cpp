@@ -34,6 +34,8 @@ std::string describe(const Value& v) {
       return fmt::format("a vector of {}", v.elements.size());
     case ValueKind::param_ref:
       return "$" + v.text;
+    case ValueKind::expression:
+      return "expression " + v.text;
   }
   return "value";
 }
@@ -65,6 +67,8 @@ std::string value_text(const Value& v) {
       return v.text;
     case ValueKind::param_ref:
       return fmt::format("${}", v.text);
+    case ValueKind::expression:
+      return v.text;
     case ValueKind::vector: {
       std::vector<std::string> parts;
       for (const Value& e : v.elements) parts.push_back(value_text(e));

@@ -12,7 +12,9 @@
 
 namespace glint::ast {
 
-enum class ValueKind { number, string, identifier, vector, param_ref };
+// `expression`: arithmetic (`2*$base`), evaluated by the builder into a number; `text` holds
+// it as written, `text_loc` where it is spelled, `unit` an angle suffix after `)`.
+enum class ValueKind { number, string, identifier, vector, param_ref, expression };
 enum class Unit { none, deg, rad };
 
 struct Value {

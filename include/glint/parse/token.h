@@ -21,6 +21,9 @@ enum class TokenKind {
   lbracket,    // [
   rbracket,    // ]
   equals,      // =
+  expression,  // (2*$a), $i*2.5, 2^$k: text holds the expression as written (SPEC.md 9,
+               // "Arithmetic")
+  dotdot,      // .. (in `repeat i 0..4`)
   eof,
 };
 

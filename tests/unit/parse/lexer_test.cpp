@@ -171,5 +171,54 @@ TEST(Lexer, StartsAtAnOffset) {
   EXPECT_EQ(tokens[0].loc.column, 11u);
 }
 
+TEST(Lexer, ExpressionsBareAndParenthesised) {
+  auto l = lex_text("2*$base [$i*2.5 0 -1] 2^($i+2) ( 1 + 2 ) -$a $k-1 sqrt(2) ($a*30)deg 1e-3");
+  ASSERT_FALSE(l->diags.has_errors()) << l->errors();
+  const std::vector<std::pair<TokenKind, std::string>> expected{
+      {TokenKind::expression, "2*$base"},  {TokenKind::lbracket, ""},
+      {TokenKind::expression, "$i*2.5"},   {TokenKind::number, "0"},
+      {TokenKind::number, "-1"},           {TokenKind::rbracket, ""},
+      {TokenKind::expression, "2^($i+2)"}, {TokenKind::expression, "( 1 + 2 )"},
+      {TokenKind::expression, "-$a"},      {TokenKind::expression, "$k-1"},
+      {TokenKind::expression, "sqrt(2)"},  {TokenKind::expression, "($a*30)"},
+      {TokenKind::number, "1e-3"},         {TokenKind::eof, ""},
+  };
+  ASSERT_EQ(l->tokens.size(), expected.size());
+  for (size_t i = 0; i < expected.size(); ++i) {
+    EXPECT_EQ(l->tokens[i].kind, expected[i].first) << i;
+    if (!expected[i].second.empty()) EXPECT_EQ(l->tokens[i].text, expected[i].second) << i;
+  }
+  EXPECT_EQ(l->tokens[0].loc.column, 1u);
+  EXPECT_EQ(l->tokens[0].loc.length, 7u);
+  EXPECT_EQ(l->tokens[11].unit, ast::Unit::deg);  // the unit after `)` is the whole's
+  EXPECT_EQ(l->tokens[11].loc.length, 7u);        // without the unit
+}
+
+TEST(Lexer, AnExpressionEndsAtTheLineOrABracket) {
+  auto l = lex_text("(1 + 2\n[(3*4] 5");
+  ASSERT_FALSE(l->diags.has_errors()) << l->errors();  // the builder reports the missing ')'
+  ASSERT_EQ(l->tokens.size(), 6u);
+  EXPECT_EQ(l->tokens[0].text, "(1 + 2");
+  EXPECT_EQ(l->tokens[2].text, "(3*4");
+  EXPECT_EQ(l->tokens[3].kind, TokenKind::rbracket);
+}
+
+TEST(Lexer, Ranges) {
+  auto l = lex_text("0..4 $a..$n-1 1.5..2");
+  ASSERT_EQ(l->diags.error_count(), 1u) << l->errors();
+  EXPECT_EQ(l->diags.items()[0].message, "malformed number \"1.5..2\"");  // not a range
+  ASSERT_EQ(l->tokens.size(), 8u);
+  EXPECT_EQ(l->tokens[0].kind, TokenKind::number);
+  EXPECT_TRUE(l->tokens[0].is_integer);
+  EXPECT_EQ(l->tokens[1].kind, TokenKind::dotdot);
+  EXPECT_EQ(l->tokens[1].loc.column, 2u);
+  EXPECT_DOUBLE_EQ(l->tokens[2].number, 4.0);
+  EXPECT_EQ(l->tokens[3].kind, TokenKind::param_ref);
+  EXPECT_EQ(l->tokens[4].kind, TokenKind::dotdot);
+  EXPECT_EQ(l->tokens[5].kind, TokenKind::expression);
+  EXPECT_EQ(l->tokens[5].text, "$n-1");
+  EXPECT_EQ(l->tokens[6].text, "1.5..2");
+}
+
 }  // namespace
 }  // namespace glint::parse
