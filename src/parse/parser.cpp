@@ -30,7 +30,7 @@ std::string key_hint(const std::string& word, const BlockSchema& schema) {
   if (!best.empty()) return fmt::format("did you mean \"{}\"?", best);
   std::string all;
   for (const std::string& k : schema.key_names()) {
-    if (k == "param" || k == "include") continue;
+    if (k == "param" || k == "include" || k == "repeat") continue;
     if (!all.empty()) all += ", ";
     all += k;
   }
@@ -178,6 +178,8 @@ class FileParser {
       } else if (top && t.text == "include") {
         parse_include(block, seen);
         continue;
+      } else if (t.text == "repeat") {
+        entry = parse_repeat(*spec, depth);
       } else {
         entry = parse_entry(*spec, schema, depth);
       }
@@ -413,6 +415,52 @@ class FileParser {
       e.malformed = true;
       skip_entry_rest(root_schema());
     }
+    return e;
+  }
+
+  // `repeat NAME FROM..TO { ... }`: values[0] the name, values[1] and [2] the bounds.
+  ast::Entry parse_repeat(const KeySpec& spec, int depth) {
+    ast::Entry e;
+    const Token& key = next();
+    e.key = key.text;
+    e.loc = key.loc;
+    auto fail = [&](std::string message) {
+      m_diags.error(
+          peek().loc, std::move(message),
+          "usage: repeat NAME FROM..TO { ... }, e.g. repeat i 0..4 { object ball { ... } }");
+      e.malformed = true;
+      skip_entry_rest(root_schema());
+      return std::move(e);
+    };
+    if (peek().kind != TokenKind::identifier) {
+      return fail(fmt::format("expected a variable name after repeat, found {}", describe(peek())));
+    }
+    ast::Value name;
+    name.kind = ast::ValueKind::identifier;
+    name.loc = peek().loc;
+    name.text = next().text;
+    e.values.push_back(std::move(name));
+    for (int bound = 0; bound < 2; ++bound) {
+      if (bound == 1) {
+        if (peek().kind != TokenKind::dotdot) {
+          return fail(
+              fmt::format("expected '..' in the range of repeat, found {}", describe(peek())));
+        }
+        next();
+      }
+      const Token& t = peek();
+      if (t.kind != TokenKind::number && t.kind != TokenKind::param_ref &&
+          t.kind != TokenKind::expression) {
+        return fail(fmt::format("expected {} of the range, found {}",
+                                bound == 0 ? "the first number" : "the last number", describe(t)));
+      }
+      e.values.push_back(parse_value(depth));
+    }
+    if (peek().kind != TokenKind::lbrace) {
+      return fail(
+          fmt::format("expected '{{' after the range of repeat, found {}", describe(peek())));
+    }
+    e.block = parse_block(*spec.child, depth, e.malformed);
     return e;
   }
 

@@ -114,6 +114,16 @@ constexpr std::array kOutputKeys{
 };
 constexpr BlockSchema kOutput{"output", kOutputKeys};
 
+// The body of `repeat NAME FROM..TO { ... }`: the entries that may differ by a value.
+extern const BlockSchema kRepeat;
+constexpr std::array kRepeatKeys{
+    KeySpec{"light", 2, required, &kLight, "light NAME point|directional|spot { ... }", true},
+    KeySpec{"material", 1, required, &kMaterial, "material NAME { ... }", true},
+    KeySpec{"object", 1, required, &kObject, "object NAME { ... }", true},
+    KeySpec{"repeat", 3, required, &kRepeat, "repeat NAME FROM..TO { ... }", true},
+};
+constexpr BlockSchema kRepeat{"repeat", kRepeatKeys};
+
 constexpr std::array kRootKeys{
     KeySpec{"glint", 1, none, nullptr, "glint 1"},
     KeySpec{"param", 1, none, nullptr, "param NAME = VALUE", true},
@@ -126,6 +136,7 @@ constexpr std::array kRootKeys{
     KeySpec{"material", 1, required, &kMaterial, "material NAME { ... }", true},
     KeySpec{"object", 1, required, &kObject, "object NAME { ... }", true},
     KeySpec{"output", 0, required, &kOutput, "output { ... }"},
+    KeySpec{"repeat", 3, required, &kRepeat, "repeat NAME FROM..TO { ... }", true},
 };
 constexpr BlockSchema kRoot{"top level", kRootKeys};
 

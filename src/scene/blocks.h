@@ -21,6 +21,8 @@ void build_light(const ast::Entry& block, BuildContext& cx);
 void build_named_material(const ast::Entry& block, BuildContext& cx);
 void build_object(const ast::Entry& block, BuildContext& cx);
 void build_output(const ast::Entry& block, BuildContext& cx);
+// `repeat NAME FROM..TO { ... }`: its body once per value, NAME bound to it (repeat_block.cpp).
+void build_repeat(const ast::Entry& block, BuildContext& cx);
 
 // The material of a `material NAME { ... }` or inline `material { ... }` block.
 MaterialDef material_block(const ast::Entry& block, const std::string& name, BuildContext& cx);

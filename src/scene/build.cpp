@@ -56,6 +56,8 @@ void top_level(const ast::Entry& e, EntryReader& r, BuildContext& cx) {
     build_object(e, cx);
   } else if (e.key == "output") {
     build_output(e, cx);
+  } else if (e.key == "repeat") {
+    build_repeat(e, cx);
   } else {
     // The parser's schema and this switch list the same keys; a new key must reach both.
     cx.diags.error(e.loc, fmt::format("internal: key \"{}\" has no builder", e.key));

@@ -33,7 +33,16 @@ struct PendingMaterial {
   size_t object;
   std::string name;
   FileLoc loc;
+  std::string scope;  // BuildContext::name_scope where it was written
 };
+
+// Bodies of `repeat` that one document may build, nested ones counted each time: each makes
+// its objects and lights anew, and 10000 is a 100 x 100 grid, beyond any figure.
+inline constexpr uint64_t kMaxRepetitions = 10000;
+
+// The names `name` may mean when written inside repetitions `scope` ("[2]" or "[1][3]"):
+// the innermost repetition's own first (`m[1][3]`), then the enclosing ones, then `m`.
+std::vector<std::string> scoped_candidates(const std::string& name, const std::string& scope);
 
 struct BuildContext {
   BuildContext(const ast::Document& doc, const LoadOptions& options, SourceManager& source_files,
@@ -70,6 +79,10 @@ struct BuildContext {
   std::map<std::string, std::shared_ptr<const geom::Mesh>> meshes;
   uint64_t frame_triangles = 0;
   bool reported_frame_budget = false;
+  // Inside `repeat` bodies: "[i]" per enclosing repetition, appended to the names of the
+  // objects, lights and materials defined there (`ball[0]` .. `ball[4]`).
+  std::string name_scope;
+  uint64_t repetitions = 0;
 };
 
 }  // namespace glint::scene

@@ -97,8 +97,8 @@ void build_light(const ast::Entry& block, BuildContext& cx) {
   std::optional<std::string> name = name_v ? val.name_value(*name_v, "light") : std::nullopt;
   std::optional<LightType> type = type_v ? val.choice(*type_v, kLightTypeWords) : std::nullopt;
   if (name) {
-    l.name = *name;
-    cx.claim_name(cx.light_names, *name, name_v->loc, "light");
+    l.name = *name + cx.name_scope;
+    cx.claim_name(cx.light_names, l.name, name_v->loc, "light");
   }
   if (!type) return;
   l.type = *type;

@@ -55,6 +55,7 @@ void build_named_material(const ast::Entry& block, BuildContext& cx) {
   if (!v) return;
   auto name = cx.values.name_value(*v, "material");
   if (!name) return;
+  *name += cx.name_scope;
   MaterialDef def = material_block(block, *name, cx);
   def.loc = v->loc;
   auto [it, inserted] = cx.materials.emplace(*name, def);
@@ -68,7 +69,10 @@ void resolve_materials(BuildContext& cx) {
   std::vector<std::string> names;
   for (const auto& [n, def] : cx.materials) names.push_back(n);
   for (const PendingMaterial& p : cx.pending) {
-    auto it = cx.materials.find(p.name);
+    auto it = cx.materials.end();
+    for (const std::string& n : scoped_candidates(p.name, p.scope)) {
+      if (it == cx.materials.end()) it = cx.materials.find(n);
+    }
     if (it == cx.materials.end()) {
       std::string best = suggest(p.name, names);
       cx.diags.error(p.loc, fmt::format("unknown material \"{}\"", p.name),

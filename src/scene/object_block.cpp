@@ -99,8 +99,8 @@ void build_object(const ast::Entry& block, BuildContext& cx) {
   o.loc = block.loc;
   if (const std::optional<ast::Value> name_v = cx.header_value(block, 0)) {
     if (auto name = val.name_value(*name_v, "object")) {
-      o.name = *name;
-      cx.claim_name(cx.object_names, *name, name_v->loc, "object");
+      o.name = *name + cx.name_scope;
+      cx.claim_name(cx.object_names, o.name, name_v->loc, "object");
     }
   }
   const size_t errors_before = cx.diags.error_count();
@@ -135,7 +135,7 @@ void build_object(const ast::Entry& block, BuildContext& cx) {
         o.back = def.back;
       } else if (auto v = r.value(e)) {
         if (auto n = val.name_value(*v, "material")) {
-          pending = PendingMaterial{cx.scene.objects.size(), *n, v->loc};
+          pending = PendingMaterial{cx.scene.objects.size(), *n, v->loc, cx.name_scope};
         }
       }
       continue;

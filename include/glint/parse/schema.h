@@ -35,8 +35,9 @@ struct BlockSchema {
   std::vector<std::string> key_names() const;
 };
 
-// The top level of a file. `glint`, `param` and `include` are listed too; the parser handles
-// their special syntax (`glint 1`, `param NAME = VALUE`, `include "path"`).
+// The top level of a file. `glint`, `param`, `include` and `repeat` are listed too; the
+// parser handles their special syntax (`glint 1`, `param NAME = VALUE`, `include "path"`,
+// `repeat NAME FROM..TO { ... }`, whose body takes light, material, object and repeat).
 const BlockSchema& root_schema();
 
 }  // namespace glint::parse
