@@ -54,8 +54,9 @@ FileLoc span(FileLoc a, FileLoc b) {
 class FileParser {
  public:
   FileParser(uint32_t file, SourceManager& sources, Diagnostics& diags, int include_depth,
-             size_t begin = 0)
-      : m_file(file),
+             size_t begin = 0, const ParseOptions* options = nullptr)
+      : m_options(options),
+        m_file(file),
         m_sources(sources),
         m_diags(diags),
         m_include_depth(include_depth),
@@ -484,6 +485,17 @@ class FileParser {
     fs::path written(path_tok.text);
     fs::path full =
         written.is_absolute() ? written : fs::path(m_sources.name(m_file)).parent_path() / written;
+    // Not next to the including file: the include directories, in order.
+    std::error_code exists_ec;
+    if (!written.is_absolute() && m_options && !fs::exists(full, exists_ec)) {
+      for (const std::string& dir : m_options->include_dirs) {
+        const fs::path candidate = fs::path(dir) / written;
+        if (fs::exists(candidate, exists_ec)) {
+          full = candidate;
+          break;
+        }
+      }
+    }
     std::string display = full.lexically_normal().generic_string();
     if (m_include_depth + 1 > kMaxIncludeDepth) {
       m_diags.error(path_tok.loc,
@@ -507,12 +519,21 @@ class FileParser {
     std::string error;
     std::optional<uint32_t> id = m_sources.load(display, include_loc, kMaxSourceBytes, error);
     if (!id) {
+      std::string dirs;
+      if (m_options) {
+        for (const std::string& dir : m_options->include_dirs) {
+          dirs += (dirs.empty() ? "" : ", ") + fmt::format("\"{}\"", dir);
+        }
+      }
       m_diags.error(path_tok.loc,
                     fmt::format("cannot read included file \"{}\": {}", display, error),
-                    "include paths are relative to the including file");
+                    dirs.empty() ? std::string("include paths are relative to the including file")
+                                 : fmt::format("include paths are relative to the including "
+                                               "file, then to the include directories: {}",
+                                               dirs));
       return;
     }
-    FileParser sub(*id, m_sources, m_diags, m_include_depth + 1);
+    FileParser sub(*id, m_sources, m_diags, m_include_depth + 1, 0, m_options);
     sub.parse_file(root, root_seen, nullptr);
   }
 
@@ -553,6 +574,7 @@ class FileParser {
     }
   }
 
+  const ParseOptions* m_options;
   uint32_t m_file;
   SourceManager& m_sources;
   Diagnostics& m_diags;
@@ -564,12 +586,13 @@ class FileParser {
 
 }  // namespace
 
-ast::Document parse_document(uint32_t file, SourceManager& sources, Diagnostics& diags) {
+ast::Document parse_document(uint32_t file, SourceManager& sources, Diagnostics& diags,
+                             const ParseOptions& options) {
   ast::Document doc;
   doc.file = file;
   doc.root.open_loc = FileLoc{file, 1, 1, 1};
   SeenKeys seen;
-  FileParser(file, sources, diags, 0).parse_file(doc.root, seen, &doc.version);
+  FileParser(file, sources, diags, 0, 0, &options).parse_file(doc.root, seen, &doc.version);
   return doc;
 }
 

@@ -11,7 +11,8 @@ namespace {
 
 std::optional<Scene> parse_and_build(uint32_t file, const LoadOptions& options,
                                      SourceManager& sources, Diagnostics& diags) {
-  ast::Document doc = parse::parse_document(file, sources, diags);
+  ast::Document doc =
+      parse::parse_document(file, sources, diags, parse::ParseOptions{options.include_dirs});
   // Stop between stages: building a document with syntax errors would only add noise.
   if (diags.has_errors()) return std::nullopt;
   return build(doc, options, sources, diags);

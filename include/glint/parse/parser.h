@@ -7,6 +7,8 @@
 #include <cstddef>
 #include <cstdint>
 #include <optional>
+#include <string>
+#include <vector>
 
 #include "glint/core/diagnostic.h"
 #include "glint/core/source_manager.h"
@@ -20,9 +22,16 @@ inline constexpr int kMaxNestingDepth = 32;
 // Include chains deeper than this are an error (cycles are caught separately, by path).
 inline constexpr int kMaxIncludeDepth = 16;
 
+struct ParseOptions {
+  // Folders searched, in order, for an `include "PATH"` with a relative PATH that is not in
+  // the including file's folder (the CLI's -I DIR and GLINT_PATH).
+  std::vector<std::string> include_dirs;
+};
+
 // Parses file `file` (already in `sources`) and every file it includes (loaded into
 // `sources`). Always returns a document; it is meaningful only when no errors were added.
-ast::Document parse_document(uint32_t file, SourceManager& sources, Diagnostics& diags);
+ast::Document parse_document(uint32_t file, SourceManager& sources, Diagnostics& diags,
+                             const ParseOptions& options = {});
 
 // Parses exactly one value (number, string, identifier, vector or $ref) from byte `begin` of
 // `file` to its end: the text of a `--set NAME=VALUE` override. nullopt after an error.

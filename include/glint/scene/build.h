@@ -28,6 +28,10 @@ struct ParamOverride {
 
 struct LoadOptions {
   std::vector<ParamOverride> overrides;
+  // Folders searched, in order, for an include that is not next to the including file. The
+  // CLI fills it from -I DIR flags, then GLINT_PATH (colon-separated); the library reads no
+  // environment.
+  std::vector<std::string> include_dirs;
 };
 
 // Largest image side accepted: keeps width * height * samples * channels far from overflow
