@@ -13,8 +13,6 @@ namespace {
 // An angle within this many degrees of 180 counts as "exactly 180" (so that 3.14159265rad
 // means "no cone" too).
 constexpr double kCutoff180Tolerance = 1e-6;
-// GL's GL_SPOT_EXPONENT range.
-constexpr double kMaxSpotExponent = 128.0;
 
 // False (with an error at `e`) when `e`'s key does not apply to lights of this type.
 bool applies(const ast::Entry& e, const Light& l, Diagnostics& diags) {
@@ -132,8 +130,15 @@ void build_light(const ast::Entry& block, BuildContext& cx) {
     } else if (e.key == "cutoff") {
       cutoff(*v, l, cx);
     } else if (e.key == "exponent") {
-      auto x = val.number_in(*v, "exponent", 0.0, kMaxSpotExponent);
-      if (x) l.exponent = float(*x), exponent = &e;
+      // No upper bound, as for shininess: GL's 128 (GL_SPOT_EXPONENT) is a limit of its
+      // implementations; every model here computes c^e exactly at any exponent (the
+      // batched path through pow_poly beyond 128, as for shininess).
+      auto x = val.number(*v, "exponent");
+      if (x && *x < 0.0) {
+        cx.diags.error(v->loc, fmt::format("\"exponent\" must not be negative, found {}", v->text));
+      } else if (x) {
+        l.exponent = float(*x), exponent = &e;
+      }
     }
   }
   // GL ignores the spot exponent without a cone (cutoff 180deg): the light is a point light.

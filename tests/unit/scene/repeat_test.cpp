@@ -69,6 +69,21 @@ object plain { cube 1  material m }
   EXPECT_EQ(scoped_candidates("m", "[1][3]"), (std::vector<std::string>{"m[1][3]", "m[1]", "m"}));
 }
 
+TEST(Repeat, ASpotExponentRowBeyondGlsLimit) {
+  // Exponents 64 .. 32768: GL stops at 128, glint's models compute c^e at any exponent.
+  auto l = load(R"(glint 1
+repeat i 0..3 {
+  light spot spot { position [$i*3 4 0]  direction [0 -1 0]  cutoff 30deg  exponent 2^($i*3+6) }
+}
+)");
+  ASSERT_TRUE(l->scene) << l->errors();
+  ASSERT_EQ(l->scene->lights.size(), 4u);
+  EXPECT_EQ(l->scene->lights[3].name, "spot[3]");
+  EXPECT_EQ(l->scene->lights[1].exponent, 512.0f);
+  EXPECT_EQ(l->scene->lights[3].exponent, 32768.0f);
+  EXPECT_EQ(l->scene->lights[3].position, vec3(9.0f, 4.0f, 0.0f));
+}
+
 TEST(Repeat, AnErrorNamesItsRepetition) {
   auto l =
       load("glint 1\nrepeat i 0..3 {\n  object o { cube 1  material { shininess 2-$i } }\n}\n");
