@@ -212,7 +212,7 @@ class FileParser {
       return e;
     }
     while (int(e.values.size()) < spec.arity && is_value_start(peek(), &schema)) {
-      e.values.push_back(parse_value(depth));
+      e.values.push_back(parse_value(depth, spec.name_list));
     }
     if (int(e.values.size()) < spec.arity) {
       bool block_instead = spec.block == BlockRule::instead;
@@ -290,7 +290,8 @@ class FileParser {
     return block;
   }
 
-  ast::Value parse_value(int depth) {
+  // `names`: a vector may hold identifiers and strings (KeySpec::name_list).
+  ast::Value parse_value(int depth, bool names = false) {
     const Token& t = peek();
     ast::Value v;
     v.loc = t.loc;
@@ -320,7 +321,7 @@ class FileParser {
         v.text_loc = t.loc;
         break;
       case TokenKind::lbracket:
-        return parse_vector(depth);
+        return parse_vector(depth, names);
       default:
         // Callers check is_value_start first.
         m_diags.error(t.loc, fmt::format("expected a value, found {}", describe(t)));
@@ -332,7 +333,7 @@ class FileParser {
     return v;
   }
 
-  ast::Value parse_vector(int depth) {
+  ast::Value parse_vector(int depth, bool names) {
     ast::Value v;
     v.kind = ast::ValueKind::vector;
     const Token& open = peek();
@@ -358,6 +359,10 @@ class FileParser {
           continue;
         case TokenKind::identifier:
         case TokenKind::string:
+          if (names) {
+            v.elements.push_back(parse_value(depth + 1));
+            continue;
+          }
           m_diags.error(t.loc, fmt::format("{} is not allowed in a vector", describe(t)),
                         "vectors hold numbers, $parameters, expressions and vectors");
           next();

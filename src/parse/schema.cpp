@@ -102,6 +102,7 @@ constexpr std::array kObjectKeys{
     KeySpec{"shading", 1, none, nullptr, "shading flat|flat_provoking|gouraud|phong|blinn_phong"},
     KeySpec{"cull", 1, none, nullptr, "cull none|back|front"},
     KeySpec{"normals", 1, none, nullptr, "normals normalize|rescale|none"},
+    KeySpec{"lights", 1, none, nullptr, "lights [LIGHT ...]", false, true},
 };
 constexpr BlockSchema kObject{"object", kObjectKeys};
 

@@ -26,6 +26,10 @@ void build_repeat(const ast::Entry& block, BuildContext& cx);
 
 // The material of a `material NAME { ... }` or inline `material { ... }` block.
 MaterialDef material_block(const ast::Entry& block, const std::string& name, BuildContext& cx);
+// Reads the object's `lights [NAME ...]` (light_links.cpp), resolved by resolve_light_links
+// once every light is known.
+void read_light_links(const ast::Value& v, size_t object, BuildContext& cx);
+void resolve_light_links(BuildContext& cx);
 // Gives each object its `material NAME`, once every named material is known.
 void resolve_materials(BuildContext& cx);
 // A warning at each `back` material when the light model is one-sided (it is never used).

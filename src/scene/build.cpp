@@ -74,6 +74,7 @@ std::optional<Scene> build(const ast::Document& doc, const LoadOptions& options,
   for (const ast::Entry& e : root.entries()) top_level(e, root, cx);
   root.finish();
   resolve_materials(cx);
+  resolve_light_links(cx);
   // After an error a parameter may look unused only because its use was misspelled
   // (undefined_param) or its line was rejected: the warning would point the wrong way.
   if (!diags.has_errors()) cx.params.report_unused();

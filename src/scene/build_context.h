@@ -36,6 +36,13 @@ struct PendingMaterial {
   std::string scope;  // BuildContext::name_scope where it was written
 };
 
+// `lights [NAME ...]` on an object, resolved once every light is known.
+struct PendingLights {
+  size_t object;
+  std::vector<std::pair<std::string, FileLoc>> names;
+  std::string scope;  // BuildContext::name_scope where it was written
+};
+
 // Bodies of `repeat` that one document may build, nested ones counted each time: each makes
 // its objects and lights anew, and 10000 is a 100 x 100 grid, beyond any figure.
 inline constexpr uint64_t kMaxRepetitions = 10000;
@@ -75,6 +82,7 @@ struct BuildContext {
   std::map<std::string, FileLoc> object_names;
   std::map<std::string, MaterialDef> materials;
   std::vector<PendingMaterial> pending;
+  std::vector<PendingLights> pending_lights;
   std::vector<FileLoc> back_materials;  // every `back` key, for the one-sided warning
   std::map<std::string, std::shared_ptr<const geom::Mesh>> meshes;
   uint64_t frame_triangles = 0;

@@ -140,6 +140,10 @@ void build_object(const ast::Entry& block, BuildContext& cx) {
       }
       continue;
     }
+    if (e.key == "lights") {
+      if (auto v = r.value(e)) read_light_links(*v, cx.scene.objects.size(), cx);
+      continue;
+    }
     if (is_transform(e.key)) {
       transform(e, r, o.model, cx);
       continue;

@@ -25,6 +25,7 @@ struct KeySpec {
   const BlockSchema* child = nullptr;  // the block's schema when `block` is not none
   std::string_view usage;              // shown in hints: `size WIDTH HEIGHT`
   bool repeatable = false;             // transforms may appear several times
+  bool name_list = false;              // its vector holds names: `lights [key "fill"]`
 };
 
 struct BlockSchema {

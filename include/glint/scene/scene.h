@@ -66,6 +66,10 @@ struct Object {
   ShadingModel shading = ShadingModel::gouraud;
   NormalsPolicy normals = NormalsPolicy::normalize;
   CullMode cull = CullMode::none;
+  // Light linking (`lights [key fill]`): indices into Scene::lights of the lights that light
+  // this object, in ascending order; nullopt (the default) means every light. The light
+  // model's ambient and the material's emission do not depend on it.
+  std::optional<std::vector<uint32_t>> lights;
   FileLoc loc = kNoLoc;
 };
 
