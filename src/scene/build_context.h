@@ -57,7 +57,9 @@ struct BuildContext {
       : sources(source_files),
         diags(diagnostics),
         values(diagnostics),
-        params(doc, options, source_files, diagnostics) {}
+        params(doc, options, source_files, diagnostics) {
+    values.set_param_names(params.declared_names());
+  }
 
   // Value `i` of entry `e` itself (a block's header: `light NAME TYPE`, `icosphere 3`) with
   // its $parameters substituted; nullopt when the parser reported `e`, or after an error.

@@ -44,6 +44,8 @@ class Params {
   void report_unused();
   // Resolved values (after --set) as text, e.g. "32" or "[1 0 0]", for metadata.
   std::map<std::string, std::string> texts() const;
+  // The names of the `param` lines, sorted.
+  std::vector<std::string> declared_names() const;
 
  private:
   struct Def {
@@ -53,7 +55,6 @@ class Params {
     bool failed = false;  // over the budget: uses fail without another error
   };
 
-  std::vector<std::string> declared_names() const;
   void parse_overrides(const LoadOptions& options);
   // False (with an error at `v`) when substituting `v` would go over kMaxParamExpansion.
   bool within_budget(const ast::Value& v);

@@ -97,6 +97,10 @@ FileLoc string_loc(const Value& v, size_t offset, size_t length) {
 
 void Values::type_error(const Value& v, std::string_view key, std::string_view expected,
                         std::string hint) {
+  if (v.kind == ValueKind::identifier &&
+      std::find(m_param_names.begin(), m_param_names.end(), v.text) != m_param_names.end()) {
+    hint = fmt::format("did you mean \"${}\"? a parameter is used as $NAME", v.text);
+  }
   m_diags.error(v.loc, fmt::format("\"{}\" expects {}, found {}", key, expected, describe(v)),
                 std::move(hint));
 }

@@ -74,6 +74,8 @@ class Values {
   }
 
   Diagnostics& diags() { return m_diags; }
+  // Parameter names, for the hint at an identifier that names one (`shininess s` -> `$s`).
+  void set_param_names(std::vector<std::string> names) { m_param_names = std::move(names); }
 
  private:
   bool fits_float(const ast::Value& v, std::string_view key);
@@ -81,6 +83,7 @@ class Values {
                     const std::vector<std::string>& words);
 
   Diagnostics& m_diags;
+  std::vector<std::string> m_param_names;
 };
 
 }  // namespace glint::scene
