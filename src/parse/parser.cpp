@@ -31,7 +31,7 @@ std::string key_hint(const std::string& word, const BlockSchema& schema) {
   if (!best.empty()) return fmt::format("did you mean \"{}\"?", best);
   std::string all;
   for (const std::string& k : schema.key_names()) {
-    if (k == "param" || k == "include") continue;
+    if (k == "param" || k == "include" || k == "repeat") continue;
     if (!all.empty()) all += ", ";
     all += k;
   }
@@ -55,8 +55,9 @@ FileLoc span(FileLoc a, FileLoc b) {
 class FileParser {
  public:
   FileParser(uint32_t file, SourceManager& sources, Diagnostics& diags, int include_depth,
-             size_t begin = 0)
-      : m_file(file),
+             size_t begin = 0, const ParseOptions* options = nullptr)
+      : m_options(options),
+        m_file(file),
         m_sources(sources),
         m_diags(diags),
         m_include_depth(include_depth),
@@ -96,6 +97,7 @@ class FileParser {
       case TokenKind::number:
       case TokenKind::string:
       case TokenKind::param_ref:
+      case TokenKind::expression:
       case TokenKind::lbracket:
         return true;
       case TokenKind::identifier:
@@ -178,6 +180,8 @@ class FileParser {
       } else if (top && t.text == "include") {
         parse_include(block, seen);
         continue;
+      } else if (t.text == "repeat") {
+        entry = parse_repeat(*spec, depth);
       } else {
         entry = parse_entry(*spec, schema, depth);
       }
@@ -209,7 +213,7 @@ class FileParser {
       return e;
     }
     while (int(e.values.size()) < spec.arity && is_value_start(peek(), &schema)) {
-      e.values.push_back(parse_value(depth));
+      e.values.push_back(parse_value(depth, spec.name_list));
     }
     if (int(e.values.size()) < spec.arity) {
       bool block_instead = spec.block == BlockRule::instead;
@@ -287,7 +291,8 @@ class FileParser {
     return block;
   }
 
-  ast::Value parse_value(int depth) {
+  // `names`: a vector may hold identifiers and strings (KeySpec::name_list).
+  ast::Value parse_value(int depth, bool names = false) {
     const Token& t = peek();
     ast::Value v;
     v.loc = t.loc;
@@ -311,8 +316,13 @@ class FileParser {
       case TokenKind::param_ref:
         v.kind = ast::ValueKind::param_ref;
         break;
+      case TokenKind::expression:
+        v.kind = ast::ValueKind::expression;
+        v.unit = t.unit;
+        v.text_loc = t.loc;
+        break;
       case TokenKind::lbracket:
-        return parse_vector(depth);
+        return parse_vector(depth, names);
       default:
         // Callers check is_value_start first.
         m_diags.error(t.loc, fmt::format("expected a value, found {}", describe(t)));
@@ -324,7 +334,7 @@ class FileParser {
     return v;
   }
 
-  ast::Value parse_vector(int depth) {
+  ast::Value parse_vector(int depth, bool names) {
     ast::Value v;
     v.kind = ast::ValueKind::vector;
     const Token& open = peek();
@@ -344,13 +354,18 @@ class FileParser {
           return v;
         case TokenKind::number:
         case TokenKind::param_ref:
+        case TokenKind::expression:
         case TokenKind::lbracket:
           v.elements.push_back(parse_value(depth + 1));
           continue;
         case TokenKind::identifier:
         case TokenKind::string:
+          if (names) {
+            v.elements.push_back(parse_value(depth + 1));
+            continue;
+          }
           m_diags.error(t.loc, fmt::format("{} is not allowed in a vector", describe(t)),
-                        "vectors hold numbers, $parameters and vectors");
+                        "vectors hold numbers, $parameters, expressions and vectors");
           next();
           continue;
         default:
@@ -410,6 +425,52 @@ class FileParser {
     return e;
   }
 
+  // `repeat NAME FROM..TO { ... }`: values[0] the name, values[1] and [2] the bounds.
+  ast::Entry parse_repeat(const KeySpec& spec, int depth) {
+    ast::Entry e;
+    const Token& key = next();
+    e.key = key.text;
+    e.loc = key.loc;
+    auto fail = [&](std::string message) {
+      m_diags.error(
+          peek().loc, std::move(message),
+          "usage: repeat NAME FROM..TO { ... }, e.g. repeat i 0..4 { object ball { ... } }");
+      e.malformed = true;
+      skip_entry_rest(root_schema());
+      return std::move(e);
+    };
+    if (peek().kind != TokenKind::identifier) {
+      return fail(fmt::format("expected a variable name after repeat, found {}", describe(peek())));
+    }
+    ast::Value name;
+    name.kind = ast::ValueKind::identifier;
+    name.loc = peek().loc;
+    name.text = next().text;
+    e.values.push_back(std::move(name));
+    for (int bound = 0; bound < 2; ++bound) {
+      if (bound == 1) {
+        if (peek().kind != TokenKind::dotdot) {
+          return fail(
+              fmt::format("expected '..' in the range of repeat, found {}", describe(peek())));
+        }
+        next();
+      }
+      const Token& t = peek();
+      if (t.kind != TokenKind::number && t.kind != TokenKind::param_ref &&
+          t.kind != TokenKind::expression) {
+        return fail(fmt::format("expected {} of the range, found {}",
+                                bound == 0 ? "the first number" : "the last number", describe(t)));
+      }
+      e.values.push_back(parse_value(depth));
+    }
+    if (peek().kind != TokenKind::lbrace) {
+      return fail(
+          fmt::format("expected '{{' after the range of repeat, found {}", describe(peek())));
+    }
+    e.block = parse_block(*spec.child, depth, e.malformed);
+    return e;
+  }
+
   void parse_include(ast::Block& root, SeenKeys& root_seen) {
     const Token& key = next();
     FileLoc include_loc = key.loc;
@@ -430,6 +491,17 @@ class FileParser {
     fs::path written(path_tok.text);
     fs::path full =
         written.is_absolute() ? written : fs::path(m_sources.name(m_file)).parent_path() / written;
+    // Not next to the including file: the include directories, in order.
+    std::error_code exists_ec;
+    if (!written.is_absolute() && m_options && !fs::exists(full, exists_ec)) {
+      for (const std::string& dir : m_options->include_dirs) {
+        const fs::path candidate = fs::path(dir) / written;
+        if (fs::exists(candidate, exists_ec)) {
+          full = candidate;
+          break;
+        }
+      }
+    }
     std::string display = full.lexically_normal().generic_string();
     if (m_include_depth + 1 > kMaxIncludeDepth) {
       m_diags.error(path_tok.loc,
@@ -453,9 +525,18 @@ class FileParser {
     std::string error;
     std::optional<uint32_t> id = m_sources.load(display, include_loc, kMaxSourceBytes, error);
     if (!id) {
+      std::string dirs;
+      if (m_options) {
+        for (const std::string& dir : m_options->include_dirs) {
+          dirs += (dirs.empty() ? "" : ", ") + fmt::format("\"{}\"", dir);
+        }
+      }
       m_diags.error(path_tok.loc,
                     fmt::format("cannot read included file \"{}\": {}", display, error),
-                    "include paths are relative to the including file");
+                    dirs.empty() ? std::string("include paths are relative to the including file")
+                                 : fmt::format("include paths are relative to the including "
+                                               "file, then to the include directories: {}",
+                                               dirs));
       return;
     }
     if (is_gltf(display, m_sources.text(*id))) {
@@ -464,7 +545,7 @@ class FileParser {
                     fmt::format("place it with `gltf NAME \"{}\" {{ }}`", path_tok.text));
       return;
     }
-    FileParser sub(*id, m_sources, m_diags, m_include_depth + 1);
+    FileParser sub(*id, m_sources, m_diags, m_include_depth + 1, 0, m_options);
     sub.parse_file(root, root_seen, nullptr);
   }
 
@@ -513,6 +594,7 @@ class FileParser {
     }
   }
 
+  const ParseOptions* m_options;
   uint32_t m_file;
   SourceManager& m_sources;
   Diagnostics& m_diags;
@@ -524,12 +606,13 @@ class FileParser {
 
 }  // namespace
 
-ast::Document parse_document(uint32_t file, SourceManager& sources, Diagnostics& diags) {
+ast::Document parse_document(uint32_t file, SourceManager& sources, Diagnostics& diags,
+                             const ParseOptions& options) {
   ast::Document doc;
   doc.file = file;
   doc.root.open_loc = FileLoc{file, 1, 1, 1};
   SeenKeys seen;
-  FileParser(file, sources, diags, 0).parse_file(doc.root, seen, &doc.version);
+  FileParser(file, sources, diags, 0, 0, &options).parse_file(doc.root, seen, &doc.version);
   return doc;
 }
 

@@ -124,6 +124,7 @@ constexpr std::array kObjectKeys{
     KeySpec{"cull", 1, none, nullptr, "cull none|back|front"},
     KeySpec{"normals", 1, none, nullptr, "normals normalize|rescale|none"},
     KeySpec{"lines", 0, required, &kLines, "lines { ... }"},
+    KeySpec{"lights", 1, none, nullptr, "lights [LIGHT ...]", false, true},
 };
 constexpr BlockSchema kObject{"object", kObjectKeys};
 
@@ -163,6 +164,16 @@ constexpr std::array kOutputKeys{
 };
 constexpr BlockSchema kOutput{"output", kOutputKeys};
 
+// The body of `repeat NAME FROM..TO { ... }`: the entries that may differ by a value.
+extern const BlockSchema kRepeat;
+constexpr std::array kRepeatKeys{
+    KeySpec{"light", 2, required, &kLight, "light NAME point|directional|spot { ... }", true},
+    KeySpec{"material", 1, required, &kMaterial, "material NAME { ... }", true},
+    KeySpec{"object", 1, required, &kObject, "object NAME { ... }", true},
+    KeySpec{"repeat", 3, required, &kRepeat, "repeat NAME FROM..TO { ... }", true},
+};
+constexpr BlockSchema kRepeat{"repeat", kRepeatKeys};
+
 constexpr std::array kRootKeys{
     KeySpec{"glint", 1, none, nullptr, "glint 1"},
     KeySpec{"param", 1, none, nullptr, "param NAME = VALUE", true},
@@ -177,6 +188,7 @@ constexpr std::array kRootKeys{
     KeySpec{"output", 0, required, &kOutput, "output { ... }"},
     KeySpec{"gltf", 2, required, &kGltf, "gltf NAME \"PATH\" { ... }", true},
     KeySpec{"lines", 0, required, &kLines, "lines { ... }"},
+    KeySpec{"repeat", 3, required, &kRepeat, "repeat NAME FROM..TO { ... }", true},
 };
 constexpr BlockSchema kRoot{"top level", kRootKeys};
 

@@ -60,6 +60,8 @@ void top_level(const ast::Entry& e, EntryReader& r, BuildContext& cx) {
     build_gltf(e, cx);
   } else if (e.key == "lines") {
     cx.default_lines = lines_block(e, cx);
+  } else if (e.key == "repeat") {
+    build_repeat(e, cx);
   } else {
     // The parser's schema and this switch list the same keys; a new key must reach both.
     cx.diags.error(e.loc, fmt::format("internal: key \"{}\" has no builder", e.key));
@@ -78,6 +80,7 @@ std::optional<Scene> build(const ast::Document& doc, const LoadOptions& options,
   resolve_materials(cx);
   resolve_gltf_camera(cx);
   resolve_lines(cx);
+  resolve_light_links(cx);
   // After an error a parameter may look unused only because its use was misspelled
   // (undefined_param) or its line was rejected: the warning would point the wrong way.
   if (!diags.has_errors()) cx.params.report_unused();

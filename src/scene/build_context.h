@@ -52,6 +52,7 @@ struct PendingMaterial {
   size_t object;
   std::string name;
   FileLoc loc;
+  std::string scope;  // BuildContext::name_scope where it was written
 };
 
 // `camera { gltf "NAME/CAMERA" }`, resolved once every gltf entry is built.
@@ -60,13 +61,30 @@ struct PendingCamera {
   FileLoc loc;
 };
 
+// `lights [NAME ...]` on an object, resolved once every light is known.
+struct PendingLights {
+  size_t object;
+  std::vector<std::pair<std::string, FileLoc>> names;
+  std::string scope;  // BuildContext::name_scope where it was written
+};
+
+// Bodies of `repeat` that one document may build, nested ones counted each time: each makes
+// its objects and lights anew, and 10000 is a 100 x 100 grid, beyond any figure.
+inline constexpr uint64_t kMaxRepetitions = 10000;
+
+// The names `name` may mean when written inside repetitions `scope` ("[2]" or "[1][3]"):
+// the innermost repetition's own first (`m[1][3]`), then the enclosing ones, then `m`.
+std::vector<std::string> scoped_candidates(const std::string& name, const std::string& scope);
+
 struct BuildContext {
   BuildContext(const ast::Document& doc, const LoadOptions& options, SourceManager& source_files,
                Diagnostics& diagnostics)
       : sources(source_files),
         diags(diagnostics),
         values(diagnostics),
-        params(doc, options, source_files, diagnostics) {}
+        params(doc, options, source_files, diagnostics) {
+    values.set_param_names(params.declared_names());
+  }
 
   // Value `i` of entry `e` itself (a block's header: `light NAME TYPE`, `icosphere 3`) with
   // its $parameters substituted; nullopt when the parser reported `e`, or after an error.
@@ -91,6 +109,7 @@ struct BuildContext {
   std::map<std::string, FileLoc> object_names;
   std::map<std::string, MaterialDef> materials;
   std::vector<PendingMaterial> pending;
+  std::vector<PendingLights> pending_lights;
   std::vector<FileLoc> back_materials;  // every `back` key, for the one-sided warning
   // The top-level `lines { ... }`: the default of every object (object keys override it).
   std::optional<LineKeys> default_lines;
@@ -102,6 +121,10 @@ struct BuildContext {
   std::optional<PendingCamera> gltf_camera;
   uint64_t frame_triangles = 0;
   bool reported_frame_budget = false;
+  // Inside `repeat` bodies: "[i]" per enclosing repetition, appended to the names of the
+  // objects, lights and materials defined there (`ball[0]` .. `ball[4]`).
+  std::string name_scope;
+  uint64_t repetitions = 0;
 };
 
 }  // namespace glint::scene

@@ -102,8 +102,8 @@ void build_object(const ast::Entry& block, BuildContext& cx) {
   o.loc = block.loc;
   if (const std::optional<ast::Value> name_v = cx.header_value(block, 0)) {
     if (auto name = val.name_value(*name_v, "object")) {
-      o.name = *name;
-      cx.claim_name(cx.object_names, *name, name_v->loc, "object");
+      o.name = *name + cx.name_scope;
+      cx.claim_name(cx.object_names, o.name, name_v->loc, "object");
     }
   }
   const size_t errors_before = cx.diags.error_count();
@@ -140,9 +140,13 @@ void build_object(const ast::Entry& block, BuildContext& cx) {
         inline_material = std::move(def);
       } else if (auto v = r.value(e)) {
         if (auto n = val.name_value(*v, "material")) {
-          pending = PendingMaterial{cx.scene.objects.size(), *n, v->loc};
+          pending = PendingMaterial{cx.scene.objects.size(), *n, v->loc, cx.name_scope};
         }
       }
+      continue;
+    }
+    if (e.key == "lights") {
+      if (auto v = r.value(e)) read_light_links(*v, cx.scene.objects.size(), cx);
       continue;
     }
     if (is_transform(e.key)) {

@@ -34,6 +34,8 @@ std::string describe(const Value& v) {
       return fmt::format("a vector of {}", v.elements.size());
     case ValueKind::param_ref:
       return "$" + v.text;
+    case ValueKind::expression:
+      return "expression " + v.text;
   }
   return "value";
 }
@@ -65,6 +67,8 @@ std::string value_text(const Value& v) {
       return v.text;
     case ValueKind::param_ref:
       return fmt::format("${}", v.text);
+    case ValueKind::expression:
+      return v.text;
     case ValueKind::vector: {
       std::vector<std::string> parts;
       for (const Value& e : v.elements) parts.push_back(value_text(e));
@@ -93,6 +97,10 @@ FileLoc string_loc(const Value& v, size_t offset, size_t length) {
 
 void Values::type_error(const Value& v, std::string_view key, std::string_view expected,
                         std::string hint) {
+  if (v.kind == ValueKind::identifier &&
+      std::find(m_param_names.begin(), m_param_names.end(), v.text) != m_param_names.end()) {
+    hint = fmt::format("did you mean \"${}\"? a parameter is used as $NAME", v.text);
+  }
   m_diags.error(v.loc, fmt::format("\"{}\" expects {}, found {}", key, expected, describe(v)),
                 std::move(hint));
 }

@@ -110,6 +110,10 @@ struct Object {
   // mesh edges, built once per mesh and shared by the objects that share the mesh.
   std::optional<LineSettings> lines;
   std::shared_ptr<const geom::Adjacency> adjacency;
+  // Light linking (`lights [key fill]`): indices into Scene::lights of the lights that light
+  // this object, in ascending order; nullopt (the default) means every light. The light
+  // model's ambient and the material's emission do not depend on it.
+  std::optional<std::vector<uint32_t>> lights;
   FileLoc loc = kNoLoc;
 };
 
