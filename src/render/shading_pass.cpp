@@ -19,8 +19,8 @@ constexpr size_t kLightingGrain = 2048;
 // Runs `model` over `count` points given by `point(i)` -> (p, n) with one material, in
 // batches, handing each colour to `store(i, colour)`.
 template <class Point, class Store>
-void shade_points(const ShadingState& s, const shade::ModelTraits& model, const Material& m,
-                  size_t count, PointScratch& sc, Point&& point, Store&& store) {
+void shade_points(const shade::ShadeContext& ctx, const shade::ModelTraits& model,
+                  const Material& m, size_t count, PointScratch& sc, Point&& point, Store&& store) {
   for (size_t base = 0; base < count; base += kShadeBatch) {
     const size_t n = std::min(kShadeBatch, count - base);
     for (size_t i = 0; i < n; ++i) {
@@ -31,7 +31,7 @@ void shade_points(const ShadingState& s, const shade::ModelTraits& model, const 
     const shade::SurfaceBatch batch{
         {sc.px.data(), sc.py.data(), sc.pz.data(), sc.nx.data(), sc.ny.data(), sc.nz.data(), n},
         &m};
-    model.shade(s.context, batch, {sc.r.data(), sc.g.data(), sc.b.data()});
+    model.shade(ctx, batch, {sc.r.data(), sc.g.data(), sc.b.data()});
     for (size_t i = 0; i < n; ++i) store(base + i, vec3(sc.r[i], sc.g[i], sc.b[i]));
   }
 }
@@ -97,6 +97,7 @@ void prepare_shading(const Scene& scene, const RenderOptions& options, const Vis
   state.debug = options.debug_layers;
   state.debug_light = options.debug_layers ? options.debug_light : -1;
 
+  state.linked.clear();
   state.objects.resize(scene.objects.size());
   bool any_vertex = false, any_face = false;
   for (size_t i = 0; i < scene.objects.size(); ++i) {
@@ -108,6 +109,23 @@ void prepare_shading(const Scene& scene, const RenderOptions& options, const Vis
     s.model = &options.models[size_t(o.shading)];
     s.front = o.front;
     s.back = o.back ? *o.back : o.front;
+    s.context = &state.context;
+    s.inputs = &state.inputs;
+    s.debug_light = state.debug_light;
+    if (o.lights) {  // light linking: only the listed lights (ambient and emission stay)
+      auto& l = state.linked.emplace_back();
+      s.debug_light = -1;
+      for (const uint32_t li : *o.lights) {
+        if (int(li) == state.debug_light) s.debug_light = int(l.lights.size());
+        l.lights.push_back(state.lights[li]);
+      }
+      l.inputs = state.inputs;
+      l.inputs.lights = l.lights;
+      l.context = state.context;
+      l.context.lighting = &l.inputs;
+      s.context = &l.context;
+      s.inputs = &l.inputs;
+    }
     any_vertex |= s.model->lit_at == shade::LitAt::vertex;
     any_face |= s.model->lit_at == shade::LitAt::face;
   }
@@ -143,10 +161,10 @@ void prepare_shading(const Scene& scene, const RenderOptions& options, const Vis
           FrameVector<vec3>& front_out = vertex ? state.vertex_front : state.face_front;
           FrameVector<vec3>& back_out = vertex ? state.vertex_back : state.face_back;
           PointScratch sc;
-          shade_points(state, *s.model, s.front, n, sc, point(false),
+          shade_points(*s.context, *s.model, s.front, n, sc, point(false),
                        [&](size_t i, vec3 c) { front_out[b0 + i] = c; });
           if (state.two_sided)
-            shade_points(state, *s.model, s.back, n, sc, point(true),
+            shade_points(*s.context, *s.model, s.back, n, sc, point(true),
                          [&](size_t i, vec3 c) { back_out[b0 + i] = c; });
         });
   });
@@ -256,7 +274,7 @@ RegionCounts shade_region(const ShadingState& state, const VisibleFrame& frame, 
       const shade::SurfaceBatch batch{{pts.px.data(), pts.py.data(), pts.pz.data(), pts.nx.data(),
                                        pts.ny.data(), pts.nz.data(), n},
                                       &material};
-      model.shade(state.context, batch, {pts.r.data(), pts.g.data(), pts.b.data()});
+      model.shade(*o.context, batch, {pts.r.data(), pts.g.data(), pts.b.data()});
       for (size_t k = 0; k < n; ++k) {
         float* out = &colour[(i + k) * stride];
         out[0] = pts.r[k], out[1] = pts.g[k], out[2] = pts.b[k];
@@ -266,7 +284,7 @@ RegionCounts shade_region(const ShadingState& state, const VisibleFrame& frame, 
     for (size_t k = 0; extra > 0 && k < n; ++k) {
       const vec3 p(pts.px[k], pts.py[k], pts.pz[k]), nn(pts.nx[k], pts.ny[k], pts.nz[k]);
       const shade::LightTerms t =
-          shade::light_terms(state.inputs, material, p, nn, model.specular, state.debug_light);
+          shade::light_terms(*o.inputs, material, p, nn, model.specular, o.debug_light);
       const vec3 terms[4] = {t.ambient, t.diffuse, t.specular, t.emission};
       float* d = &colour[(i + k) * stride] + 3;
       for (const vec3& v : terms) {

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <array>
+#include <deque>
 #include <vector>
 
 #include "glint/core/image.h"
@@ -19,6 +20,16 @@ struct ShadingState {
   struct ObjectShading {
     const shade::ModelTraits* model = nullptr;  // a row of the render's model table
     Material front, back;  // back = front unless the object has a back material
+    // The lights that light it: the frame's `context`, or its own subset (light linking).
+    const shade::ShadeContext* context = nullptr;
+    const shade::LightingInputs* inputs = nullptr;
+    int debug_light = -1;  // the debug light's index in `inputs->lights`, or -1
+  };
+  // The lights of one object with `lights [...]` (Object::lights), eye space.
+  struct LinkedLights {
+    std::vector<shade::EyeLight> lights;
+    shade::LightingInputs inputs;  // points into `lights`
+    shade::ShadeContext context;   // points into `inputs`
   };
   std::vector<shade::EyeLight> lights;
   shade::LightingInputs inputs;  // points into `lights`
@@ -26,6 +37,7 @@ struct ShadingState {
   bool two_sided = false;
   vec3 background{0.0f};
   std::vector<ObjectShading> objects;
+  std::deque<LinkedLights> linked;  // a deque: objects point into it
   // Lit colours of the face- and vertex-lit models (front, and back when two-sided); empty
   // when no object needs them.
   FrameVector<vec3> vertex_front, vertex_back;  // per frame vertex
