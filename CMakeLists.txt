@@ -66,7 +66,30 @@ glint_module(raster DEPS glint_core TBB::tbb)
 glint_module(shade DEPS glint_scene)
 glint_module(render DEPS glint_raster glint_shade glint_scene TBB::tbb)
 glint_module(color DEPS glint_core PkgConfig::OCIO)
-glint_module(io DEPS glint_core PkgConfig::OIIO TinyGLTF::TinyGLTF)
+glint_module(io DEPS glint_core TinyGLTF::TinyGLTF ${CMAKE_DL_LIBS})
+# OpenImageIO (~260 shared libraries on Debian, 0.3-0.5 s to load) lives in a module that io/
+# loads with dlopen when an image is first written or read (src/io/oiio_module.h), so that
+# `glint check`, `--version` and batch planning do not pay for it. Built next to the glint
+# executable; installed in lib/glint/; $GLINT_OIIO_MODULE overrides where it is looked for.
+include(GNUInstallDirs)
+set(GLINT_OIIO_MODULE_DIR "${CMAKE_INSTALL_LIBDIR}/glint")
+file(RELATIVE_PATH glint_oiio_reldir "${CMAKE_INSTALL_FULL_BINDIR}"
+     "${CMAKE_INSTALL_FULL_LIBDIR}/glint")
+file(GLOB oiio_srcs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/io/oiio/*.cpp)
+add_library(glint_oiio MODULE ${oiio_srcs})
+target_include_directories(glint_oiio PRIVATE ${PROJECT_SOURCE_DIR}/include
+                           ${PROJECT_SOURCE_DIR}/src)
+# glint_warnings carries the sanitizer flags: an ASan build's module is instrumented too.
+target_link_libraries(glint_oiio PRIVATE glint_warnings glm::glm PkgConfig::OIIO)
+set_target_properties(glint_oiio PROPERTIES CXX_VISIBILITY_PRESET hidden
+                      VISIBILITY_INLINES_HIDDEN ON LIBRARY_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}")
+if(NOT GLINT_SANITIZE)
+  target_link_options(glint_oiio PRIVATE -Wl,--no-undefined)  # no glint symbol left to find
+endif()
+target_compile_definitions(glint_io PRIVATE
+  GLINT_OIIO_MODULE_RELDIR="${glint_oiio_reldir}"
+  GLINT_OIIO_MODULE_BUILD_PATH="$<TARGET_FILE:glint_oiio>")
+add_dependencies(glint_io glint_oiio)  # whatever links io/ (glint, tests, benches) has it built
 glint_module(batch DEPS glint_scene glint_render glint_color glint_io OpenSSL::Crypto
              nlohmann_json::nlohmann_json)
 
@@ -78,6 +101,8 @@ file(GLOB cli_srcs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/cli/*.cpp)
 add_executable(glint ${cli_srcs})
 target_include_directories(glint PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(glint PRIVATE glint_lib CLI11::CLI11 fmt::fmt)
+install(TARGETS glint RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(TARGETS glint_oiio LIBRARY DESTINATION ${GLINT_OIIO_MODULE_DIR})
 
 # glref, the independent OpenGL (Mesa llvmpipe) reference renderer from ../shared, built as
 # its own program (not sanitized, not part of glint) when its source and OSMesa are present.

@@ -1,8 +1,8 @@
-// Reads through OpenImageIO: OIIO's bool + geterror() become glint::Error (for tests and
-// tools) or located diagnostics (for images a scene names) here, and nowhere else.
+// Reads through the OpenImageIO module (io/oiio_module.h, loaded on the first read): its reason
+// strings become glint::Error (for tests and tools) or located diagnostics (for images a scene
+// names) here, and nowhere else.
 #include "glint/io/image_reader.h"
 
-#include <OpenImageIO/imageio.h>
 #include <fmt/format.h>
 
 #include <fcntl.h>
@@ -16,34 +16,13 @@
 #include <system_error>
 
 #include "glint/core/error.h"
-#include "io/oiio_error.h"
+#include "io/oiio_module.h"
 
 namespace glint::io {
 
 namespace fs = std::filesystem;
 
 namespace {
-
-PixelType pixel_type_of(OIIO::TypeDesc t) {
-  if (t == OIIO::TypeDesc::UINT8) return PixelType::uint8;
-  if (t == OIIO::TypeDesc::UINT16) return PixelType::uint16;
-  if (t == OIIO::TypeDesc::HALF) return PixelType::half;
-  return PixelType::float32;  // float, and anything glint does not write
-}
-
-ImageFileInfo info_of(const OIIO::ImageSpec& spec) {
-  ImageFileInfo info;
-  info.width = spec.width;
-  info.height = spec.height;
-  info.channel_names = spec.channelnames;
-  info.type = pixel_type_of(spec.channelformats.empty() ? spec.format : spec.channelformats[0]);
-  for (const OIIO::ParamValue& p : spec.extra_attribs) {
-    if (p.type() == OIIO::TypeDesc::STRING) {
-      info.metadata.emplace_back(p.name().string(), p.get_string());
-    }
-  }
-  return info;
-}
 
 // Why `path` cannot be read as an image file, in the operating system's words; empty when it
 // can. Checked on the opened descriptor (non-blocking, so that a FIFO cannot hang the open):
@@ -61,12 +40,23 @@ std::string open_error(const std::string& path) {
   return {};
 }
 
-// The opened file, or null with the reason in `why`.
-std::unique_ptr<OIIO::ImageInput> open(const std::string& path, std::string& why) {
+// The module, after checking that `path` can be opened as an image file; null with the reason
+// in `why`.
+const OiioModule* readable(const std::string& path, std::string& why) {
   if (why = open_error(path); !why.empty()) return nullptr;
-  auto in = OIIO::ImageInput::open(path);
-  if (!in) why = oiio_error(in.get());
-  return in;
+  return oiio_module(why);
+}
+
+// The header of `path`; false with the reason in `why`.
+bool read_info_of(const std::string& path, ImageFileInfo& info, std::string& why) {
+  const OiioModule* oiio = readable(path, why);
+  return oiio != nullptr && oiio->read_info(path, info, why);
+}
+
+// Channels [0, channels) of `path` (all when channels < 0) as float; false with the reason.
+bool read_pixels(const std::string& path, int channels, FloatImage& img, std::string& why) {
+  const OiioModule* oiio = readable(path, why);
+  return oiio != nullptr && oiio->read(path, channels, img, why);
 }
 
 void report(const ImageSource& src, const std::string& why, Diagnostics& diags) {
@@ -74,64 +64,40 @@ void report(const ImageSource& src, const std::string& why, Diagnostics& diags) 
               std::string(src.hint));
 }
 
-std::unique_ptr<OIIO::ImageInput> open_or_throw(const std::string& path) {
-  std::string why;
-  auto in = open(path, why);
-  if (!in) throw Error(fmt::format("cannot read \"{}\": {}", path, why));
-  return in;
-}
-
-// Channels [0, channels) of the open file as float; false (reason in `why`) on failure.
-bool read_pixels(OIIO::ImageInput& in, int channels, FloatImage& img, std::string& why) {
-  const OIIO::ImageSpec& spec = in.spec();
-  img.width = spec.width;
-  img.height = spec.height;
-  img.channel_names.assign(spec.channelnames.begin(), spec.channelnames.begin() + channels);
-  img.pixels.resize(size_t(spec.width) * size_t(spec.height) * size_t(channels));
-  if (!in.read_image(0, 0, 0, channels, OIIO::TypeDesc::FLOAT, img.pixels.data())) {
-    why = oiio_error(&in);
-    return false;
-  }
-  in.close();
-  return true;
+[[noreturn]] void throw_cannot_read(const std::string& path, const std::string& why) {
+  throw Error(fmt::format("cannot read \"{}\": {}", path, why));
 }
 
 }  // namespace
 
 FloatImage read_image(const std::string& path) {
-  auto in = open_or_throw(path);
   FloatImage img;
   std::string why;
-  if (!read_pixels(*in, in->spec().nchannels, img, why)) {
-    throw Error(fmt::format("cannot read \"{}\": {}", path, why));
-  }
+  if (!read_pixels(path, -1, img, why)) throw_cannot_read(path, why);
   return img;
 }
 
 ImageFileInfo read_image_info(const std::string& path) {
-  auto in = open_or_throw(path);
-  ImageFileInfo info = info_of(in->spec());
-  in->close();
+  ImageFileInfo info;
+  std::string why;
+  if (!read_info_of(path, info, why)) throw_cannot_read(path, why);
   return info;
 }
 
 std::optional<ImageFileInfo> read_image_info(const ImageSource& src, Diagnostics& diags) {
+  ImageFileInfo info;
   std::string why;
-  auto in = open(src.path, why);
-  if (!in) {
+  if (!read_info_of(src.path, info, why)) {
     report(src, why, diags);
     return std::nullopt;
   }
-  ImageFileInfo info = info_of(in->spec());
-  in->close();
   return info;
 }
 
 std::optional<FloatImage> read_image(const ImageSource& src, int channels, Diagnostics& diags) {
-  std::string why;
-  auto in = open(src.path, why);
   FloatImage img;
-  if (!in || !read_pixels(*in, std::clamp(channels, 0, in->spec().nchannels), img, why)) {
+  std::string why;
+  if (!read_pixels(src.path, std::max(channels, 0), img, why)) {
     report(src, why, diags);
     return std::nullopt;
   }

@@ -1,8 +1,9 @@
-// Writes through OpenImageIO: OIIO's bool + geterror() become a reason string, and a reason
-// a diagnostic, here (the throwing write_image gives glint::Error for tools and tests).
+// Writes images: validates and packs the pixels, then hands them to the OpenImageIO module
+// (io/oiio_module.h, loaded on the first write) to encode into a temporary file. The module's
+// reason strings become diagnostics here (the throwing write_image gives glint::Error for tools
+// and tests).
 #include "glint/io/image_writer.h"
 
-#include <OpenImageIO/imageio.h>
 #include <fcntl.h>
 #include <signal.h>
 #include <unistd.h>
@@ -22,7 +23,7 @@
 
 #include "glint/core/error.h"
 #include "glint/core/version.h"
-#include "io/oiio_error.h"
+#include "io/oiio_module.h"
 
 namespace glint::io {
 
@@ -70,20 +71,6 @@ const char* allowed_types(Format f) {
       break;
   }
   return "none";
-}
-
-OIIO::TypeDesc oiio_type(PixelType t) {
-  switch (t) {
-    case PixelType::uint8:
-      return OIIO::TypeDesc::UINT8;
-    case PixelType::uint16:
-      return OIIO::TypeDesc::UINT16;
-    case PixelType::half:
-      return OIIO::TypeDesc::HALF;
-    case PixelType::float32:
-      return OIIO::TypeDesc::FLOAT;
-  }
-  return OIIO::TypeDesc::FLOAT;
 }
 
 // OIIO's float -> integer rule (fmath.h convert_type: clamp(round(x * max))), with roundf
@@ -339,20 +326,19 @@ std::string write_file(const std::string& path, const FloatImage& img,
   }
   if (std::string reason = invalid_reason(img); !reason.empty()) return reason;
 
-  OIIO::ImageSpec spec;
-  std::vector<float> float_data;  // EXR: the image as is
+  PixelBlock block;
+  block.width = img.width;
+  block.height = img.height;
+  block.file_type = options.type;
   std::vector<uint8_t> u8_data;
   std::vector<uint16_t> u16_data;
-  const void* data = nullptr;
-  OIIO::TypeDesc data_type;
   if (format == Format::exr) {
-    spec = OIIO::ImageSpec(img.width, img.height, img.channels(), oiio_type(options.type));
-    spec.channelnames = img.channel_names;
+    block.channel_names = img.channel_names;
     const auto a = std::find(img.channel_names.begin(), img.channel_names.end(), "A");
-    spec.alpha_channel = a == img.channel_names.end() ? -1 : int(a - img.channel_names.begin());
-    spec.attribute("compression", "zip");
-    data = img.pixels.data();
-    data_type = OIIO::TypeDesc::FLOAT;  // OIIO converts to half itself
+    block.alpha_channel = a == img.channel_names.end() ? -1 : int(a - img.channel_names.begin());
+    block.compression = "zip";
+    block.data = img.pixels.data();
+    block.data_type = PixelType::float32;  // OIIO converts to half itself
   } else {
     int index[3] = {-1, -1, -1};
     const char* names[3] = {"R", "G", "B"};
@@ -364,33 +350,29 @@ std::string write_file(const std::string& path, const FloatImage& img,
       }
       index[k] = int(it - img.channel_names.begin());
     }
-    spec = OIIO::ImageSpec(img.width, img.height, 3, oiio_type(options.type));
-    spec.channelnames = {"R", "G", "B"};
+    block.channel_names = {"R", "G", "B"};
     if (options.type == PixelType::uint8) {
       u8_data = pack_rgb<uint8_t>(img, index);
-      data = u8_data.data();
-      data_type = OIIO::TypeDesc::UINT8;
+      block.data = u8_data.data();
+      block.data_type = PixelType::uint8;
     } else {
       u16_data = pack_rgb<uint16_t>(img, index);
-      data = u16_data.data();
-      data_type = OIIO::TypeDesc::UINT16;
+      block.data = u16_data.data();
+      block.data_type = PixelType::uint16;
     }
   }
-  spec.attribute("Software", std::string("glint ") + kVersion);
+  block.attributes.emplace_back("Software", std::string("glint ") + kVersion);
   for (const auto& [key, value] : options.metadata) {
     if (key.empty()) return "metadata with an empty name";
-    spec.attribute(key, value);
+    block.attributes.emplace_back(key, value);
   }
 
+  std::string why;
+  const OiioModule* oiio = oiio_module(why);
+  if (oiio == nullptr) return why;
   TempFile tmp;
   if (std::string reason = tmp.create(path); !reason.empty()) return reason;
-  auto out = OIIO::ImageOutput::create(tmp.path());
-  if (!out) return oiio_error(out.get());
-  if (!out->open(tmp.path(), spec)) return oiio_error(out.get());
-  const bool wrote = out->write_image(data_type, data);
-  const bool closed = out->close();
-  if (!wrote || !closed) return oiio_error(out.get());
-  out.reset();
+  if (std::string reason = oiio->write(tmp.path(), block); !reason.empty()) return reason;
   return commit(tmp, path);
 }
 

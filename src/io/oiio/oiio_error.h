@@ -1,5 +1,5 @@
-// OIIO's error text, shared by the two files of io/ that talk to OpenImageIO (the writer and
-// the reader). Private to io/.
+// OIIO's error text, shared by the files of the OpenImageIO module (io/oiio/, built as
+// libglint_oiio.so). Private to io/oiio/.
 #pragma once
 
 #include <OpenImageIO/imageio.h>

@@ -1,0 +1,61 @@
+// The seam between io/ and its OpenImageIO module. Debian's OpenImageIO pulls in ~260 shared
+// libraries (0.3-0.5 s of start-up), so everything that calls OIIO is built as a separate
+// shared object, libglint_oiio.so (src/io/oiio/), that io/ loads with dlopen the first time an
+// image file is written or read: `glint check`, `glint --version` and planning a batch never
+// load it. The module exports one C symbol returning a table of functions; the table's ABI
+// number and size are checked before it is used. Both sides are built by the same build with
+// the same compiler, so the functions pass C++ types. Private to io/ (no OIIO header here).
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "glint/core/image.h"
+#include "glint/io/image_reader.h"
+
+namespace glint::io {
+
+// Pixels ready for a file: io/ has validated the image and chosen and packed the channels.
+struct PixelBlock {
+  int width = 0;
+  int height = 0;
+  std::vector<std::string> channel_names;
+  int alpha_channel = -1;                    // index into channel_names, or -1
+  PixelType file_type = PixelType::float32;  // stored in the file
+  PixelType data_type = PixelType::float32;  // of `data`: float32, uint8 or uint16
+  const void* data = nullptr;                // width * height * channels, interleaved
+  const char* compression = nullptr;         // OIIO's "compression" attribute, or null
+  std::vector<std::pair<std::string, std::string>> attributes;  // string attributes, in order
+};
+
+// Bumped whenever OiioModule or a type it passes changes.
+inline constexpr std::uint32_t kOiioModuleAbi = 1;
+
+struct OiioModule {
+  std::uint32_t abi = 0;   // kOiioModuleAbi of the module's build
+  std::uint32_t size = 0;  // sizeof(OiioModule) of the module's build
+  // Writes `block` to `path`, the format from its extension; returns why not, or empty.
+  std::string (*write)(const std::string& path, const PixelBlock& block) = nullptr;
+  // The header of `path`; false with the reason in `why`.
+  bool (*read_info)(const std::string& path, ImageFileInfo& info, std::string& why) = nullptr;
+  // Channels [0, min(channels, the file's)) as float (all of them when channels < 0); false
+  // with the reason in `why`.
+  bool (*read)(const std::string& path, int channels, FloatImage& img, std::string& why) = nullptr;
+};
+
+// The module's one exported symbol, and its name for dlsym.
+extern "C" const OiioModule* glint_oiio_module();
+inline constexpr const char* kOiioModuleSymbol = "glint_oiio_module";
+// The module's file name, and the environment variable that names its path instead.
+inline constexpr const char* kOiioModuleFile = "libglint_oiio.so";
+inline constexpr const char* kOiioModuleEnv = "GLINT_OIIO_MODULE";
+
+// The module, loaded on the first call (once per process, thread-safe), or null with the
+// reason in `why` ("cannot load the image module: ..."). Looked for at $GLINT_OIIO_MODULE alone
+// when that is set; else next to the executable, then in the installed layout relative to it
+// (bin/../lib/glint/), then where this build tree made it (test and bench binaries).
+const OiioModule* oiio_module(std::string& why);
+
+}  // namespace glint::io
