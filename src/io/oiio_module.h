@@ -30,6 +30,11 @@ struct PixelBlock {
   std::vector<std::pair<std::string, std::string>> attributes;  // string attributes, in order
 };
 
+// Where text would be drawn, relative to the left end of its baseline (y down), in pixels.
+struct TextExtent {
+  int xbegin = 0, xend = 0, ybegin = 0, yend = 0;
+};
+
 // Bumped whenever OiioModule or a type it passes changes.
 inline constexpr std::uint32_t kOiioModuleAbi = 1;
 
@@ -43,6 +48,19 @@ struct OiioModule {
   // Channels [0, min(channels, the file's)) as float (all of them when channels < 0); false
   // with the reason in `why`.
   bool (*read)(const std::string& path, int channels, FloatImage& img, std::string& why) = nullptr;
+
+  // For contact sheets (OIIO's ImageBufAlgo; the font is a TrueType/OpenType file path):
+  // `src` resized to width x height (same channels) into `out`; false with the reason.
+  bool (*resize)(const FloatImage& src, int width, int height, FloatImage& out,
+                 std::string& why) = nullptr;
+  // The extent of `text` at `font_size` pixels; false with the reason.
+  bool (*text_size)(const std::string& text, int font_size, const std::string& font,
+                    TextExtent& extent, std::string& why) = nullptr;
+  // Draws `text` in `color` (one value per channel of `img`) with its baseline's left end at
+  // (x, baseline); false with the reason.
+  bool (*render_text)(FloatImage& img, int x, int baseline, const std::string& text, int font_size,
+                      const std::string& font, const std::vector<float>& color,
+                      std::string& why) = nullptr;
 };
 
 // The module's one exported symbol, and its name for dlsym.

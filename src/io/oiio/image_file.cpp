@@ -1,12 +1,13 @@
-// The OpenImageIO module's image files: writes a PixelBlock that io/ prepared, reads headers and
-// pixels. OIIO's bool + geterror() become a reason string here; io/ turns reasons into
-// diagnostics or glint::Error. Built into libglint_oiio.so, never into the static io/ library.
+// The OpenImageIO module's image files (io/oiio/functions.h): writes a PixelBlock that io/
+// prepared, reads headers and pixels. OIIO's bool + geterror() become a reason string here; io/
+// turns reasons into diagnostics or glint::Error. Built into libglint_oiio.so, never into the
+// static io/ library.
 #include <OpenImageIO/imageio.h>
 
 #include <memory>
 
+#include "io/oiio/functions.h"
 #include "io/oiio/oiio_error.h"
-#include "io/oiio_module.h"
 
 namespace glint::io {
 
@@ -46,6 +47,10 @@ ImageFileInfo info_of(const OIIO::ImageSpec& spec) {
   }
   return info;
 }
+
+}  // namespace
+
+namespace oiio {
 
 std::string write(const std::string& path, const PixelBlock& block) {
   OIIO::ImageSpec spec(block.width, block.height, int(block.channel_names.size()),
@@ -94,12 +99,6 @@ bool read(const std::string& path, int channels, FloatImage& img, std::string& w
   return true;
 }
 
-constexpr OiioModule kModule{kOiioModuleAbi, sizeof(OiioModule), &write, &read_info, &read};
-
-}  // namespace
-
-extern "C" __attribute__((visibility("default"))) const OiioModule* glint_oiio_module() {
-  return &kModule;
-}
+}  // namespace oiio
 
 }  // namespace glint::io

@@ -10,9 +10,11 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 
 #include "glint/io/image_writer.h"
+#include "io/oiio_module.h"
 
 namespace fs = std::filesystem;
 
@@ -102,6 +104,70 @@ TEST(OiioModule, TestBinariesLoadItFromTheBuildTree) {
   EXPECT_EQ(back.pixels[5], 1.f);
   EXPECT_EQ(std::lround(back.pixels[1] * 255.f), 51);  // 0.2 stored as 51 of 255
   EXPECT_NE(slurp("/proc/self/maps").find("/libglint_oiio.so"), std::string::npos);
+}
+
+constexpr const char* kFont = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
+
+const io::OiioModule& module() {
+  std::string why;
+  const io::OiioModule* m = io::oiio_module(why);
+  if (m == nullptr) throw std::runtime_error(why);
+  return *m;
+}
+
+FloatImage constant(int width, int height, float value) {
+  FloatImage img;
+  img.width = width;
+  img.height = height;
+  img.channel_names = {"R", "G", "B"};
+  img.pixels.resize(size_t(width) * size_t(height) * 3);
+  for (float& v : img.pixels) v = value;
+  return img;
+}
+
+// The contact sheet's operations, behind the same seam.
+TEST(OiioModule, ResizeKeepsAConstantImageConstant) {
+  const FloatImage src = constant(8, 4, 0.5f);
+  FloatImage out;
+  std::string why;
+  ASSERT_TRUE(module().resize(src, 2, 1, out, why)) << why;
+  EXPECT_EQ(out.width, 2);
+  EXPECT_EQ(out.height, 1);
+  EXPECT_EQ(out.channel_names, src.channel_names);
+  ASSERT_EQ(out.pixels.size(), 6u);
+  for (float v : out.pixels) EXPECT_NEAR(v, 0.5f, 1e-6f);
+}
+
+TEST(OiioModule, TextIsDrawnInsideItsMeasuredExtent) {
+  if (!fs::exists(kFont)) GTEST_SKIP() << kFont << " missing (fonts-dejavu-core)";
+  io::TextExtent e;
+  std::string why;
+  ASSERT_TRUE(module().text_size("Hg", 20, kFont, e, why)) << why;
+  EXPECT_LT(e.xbegin, e.xend);
+  EXPECT_LT(e.ybegin, 0);  // H rises above the baseline
+  EXPECT_GT(e.yend, 0);    // g descends below it
+  FloatImage img = constant(64, 32, 0.f);
+  const int x = 10, baseline = 22;
+  ASSERT_TRUE(module().render_text(img, x, baseline, "Hg", 20, kFont, {1.f, 1.f, 1.f}, why)) << why;
+  int lit = 0, outside = 0;
+  for (int py = 0; py < img.height; ++py) {
+    for (int px = 0; px < img.width; ++px) {
+      if (img.pixel(px, py)[0] == 0.f) continue;
+      ++lit;
+      const bool inside = px >= x + e.xbegin && px < x + e.xend && py >= baseline + e.ybegin &&
+                          py < baseline + e.yend;
+      outside += inside ? 0 : 1;
+    }
+  }
+  EXPECT_GT(lit, 20);
+  EXPECT_EQ(outside, 0);
+}
+
+TEST(OiioModule, AMissingFontIsAReason) {
+  io::TextExtent e;
+  std::string why;
+  EXPECT_FALSE(module().text_size("Hg", 20, "/nonexistent/font.ttf", e, why));
+  EXPECT_EQ(why, "OpenImageIO cannot draw text with this font");
 }
 
 }  // namespace
