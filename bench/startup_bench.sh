@@ -3,8 +3,8 @@
 # `glint --version` and `glint check` (which must not load the OpenImageIO module), `glint render`
 # of a tiny scene (which does), `oiiotool --version` (OpenImageIO's own start-up, the floor of
 # anything that links it) and `ociocheck --help` (an OpenColorIO-only tool). Median and minimum
-# of RUNS runs each, wall clock from `date +%s%N` (hyperfine is not installed), with `/bin/true` as
-# the floor of starting any process on this machine.
+# of RUNS runs each in milliseconds, wall clock and CPU time (hyperfine is not installed), with
+# `/bin/true` as the floor of starting any process on this machine.
 #   bench/startup_bench.sh [GLINT_EXE] [RUNS] [OLD_GLINT_EXE]   (defaults: build/glint, 20)
 # OLD_GLINT_EXE: a glint that links OpenImageIO directly (before the module), timed as well.
 set -euo pipefail
@@ -22,27 +22,32 @@ light l point { position [0 0 5] }
 object o { icosphere 1  material { diffuse [0.5 0.5 0.5] } }
 SCENE
 
-# Prints "median_ms min_ms" of `runs` runs of the command (output discarded). `ociocheck --help`
-# exits 1 by design; every other command must succeed (checked once, before timing).
+# Prints "wall_median_ms wall_min_ms cpu_median_ms" of `runs` runs of the command (output
+# discarded): wall clock, and user + system CPU time from wait4, which a loaded machine inflates
+# far less. `ociocheck --help` exits 1 by design; every other command must succeed.
 measure() {
-  local times=() t0 t1
-  "$@" >/dev/null 2>&1 || [[ $1 == ociocheck ]] || { echo "failed: $*" >&2; exit 1; }
-  for ((i = 0; i < runs; ++i)); do
-    t0=$(date +%s%N)
-    "$@" >/dev/null 2>&1 || true
-    t1=$(date +%s%N)
-    times+=($(((t1 - t0) / 1000)))
-  done
-  printf '%s\n' "${times[@]}" | sort -n |
-    awk '{ v[NR] = $1 } END { m = NR % 2 ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2;
-                              printf "%.1f %.1f", m / 1000, v[1] / 1000 }'
+  python3 - "$runs" "$@" <<'PY'
+import os, statistics, subprocess, sys, time
+runs, cmd = int(sys.argv[1]), sys.argv[2:]
+def once():
+    t0 = time.monotonic_ns()
+    p = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    _, status, ru = os.wait4(p.pid, 0)
+    wall = (time.monotonic_ns() - t0) / 1e6
+    if os.waitstatus_to_exitcode(status) != 0 and cmd[0] != "ociocheck":
+        sys.exit("failed: " + " ".join(cmd))
+    return wall, (ru.ru_utime + ru.ru_stime) * 1e3
+once()  # warms the page cache
+wall, cpu = zip(*(once() for _ in range(runs)))
+print(f"{statistics.median(wall):.1f} {min(wall):.1f} {statistics.median(cpu):.1f}")
+PY
 }
 
 row() {
   local label=$1
   shift
-  read -r med min < <(measure "$@")
-  printf '%-44s %9s %9s\n' "$label" "$med" "$min"
+  read -r med min cpu < <(measure "$@")
+  printf '%-40s %9s %9s %9s\n' "$label" "$med" "$min" "$cpu"
 }
 
 echo "glint: $glint ($(ldd "$glint" | wc -l) shared libraries; OIIO module:" \
@@ -51,7 +56,7 @@ echo "oiiotool: $(ldd "$(command -v oiiotool)" | wc -l) shared libraries;" \
   "ociocheck: $(ldd "$(command -v ociocheck)" | wc -l)"
 echo "$runs runs each, $(nproc) cores, load average $(cut -d' ' -f1-3 /proc/loadavg)," \
   "$(date -u +%FT%TZ)"
-printf '%-44s %9s %9s\n' "command" "median ms" "min ms"
+printf '%-40s %9s %9s %9s\n' "command" "wall med" "wall min" "cpu med"
 row "/bin/true (process start-up floor)" /bin/true
 row "glint --version" "$glint" --version
 row "glint check tiny.glint (32x24)" "$glint" check "$tmp/tiny.glint"
