@@ -1,10 +1,8 @@
-// OIIO's ImageBufAlgo draws the text and resizes large frames; its bool + geterror() become
-// diagnostics here. Pasting is a plain copy of floats, so a frame that fits its cell arrives
-// in the sheet bit for bit.
+// OIIO's ImageBufAlgo (through the image module, io/oiio_module.h) draws the text and resizes
+// large frames; its failures become diagnostics here. Pasting is a plain copy of floats, so a
+// frame that fits its cell arrives in the sheet bit for bit.
 #include "glint/io/contact_sheet.h"
 
-#include <OpenImageIO/imagebuf.h>
-#include <OpenImageIO/imagebufalgo.h>
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -16,13 +14,13 @@
 #include <fstream>
 
 #include "glint/core/error.h"
+#include "io/oiio_module.h"
 
 namespace glint::io {
 
 namespace {
 
 namespace fs = std::filesystem;
-namespace IBA = OIIO::ImageBufAlgo;
 
 // The offsets of R, G and B in `image`'s channels. Throws glint::Error when one is missing.
 std::array<int, 3> rgb_offsets(const FloatImage& image) {
@@ -66,16 +64,11 @@ FloatImage make_thumbnail(const FloatImage& frame, int max_width, int max_height
   double scale = std::min(double(max_width) / rgb.width, double(max_height) / rgb.height);
   int w = std::max(1, int(std::lround(rgb.width * scale)));
   int h = std::max(1, int(std::lround(rgb.height * scale)));
-  OIIO::ImageSpec src_spec(rgb.width, rgb.height, 3, OIIO::TypeDesc::FLOAT);
-  OIIO::ImageBuf src(src_spec, rgb.pixels.data());
-  OIIO::ImageBuf dst(OIIO::ImageSpec(w, h, 3, OIIO::TypeDesc::FLOAT));
-  if (!IBA::resize(dst, src)) throw Error("contact sheet: resizing failed: " + dst.geterror());
+  std::string why;
+  const OiioModule* oiio = oiio_module(why);
   FloatImage out;
-  out.width = w;
-  out.height = h;
-  out.channel_names = {"R", "G", "B"};
-  out.pixels.resize(size_t(w) * size_t(h) * 3);
-  dst.get_pixels(OIIO::ROI(0, w, 0, h, 0, 1, 0, 3), OIIO::TypeDesc::FLOAT, out.pixels.data());
+  if (!oiio || !oiio->resize(rgb, w, h, out, why))
+    throw Error("contact sheet: resizing failed: " + why);
   return out;
 }
 
@@ -99,10 +92,11 @@ std::optional<FloatImage> make_contact_sheet(const std::vector<ContactSheetCell>
   bool measured = true;
   auto measure = [&](const std::string& text) {
     if (text.empty()) return TextBox{};
-    OIIO::ROI r = IBA::text_size(text, options.font_size, font);
-    if (!r.defined()) {
+    std::string why;
+    const OiioModule* oiio = oiio_module(why);
+    TextExtent r;
+    if (!oiio || !oiio->text_size(text, options.font_size, font, r, why)) {
       if (measured) {
-        std::string why = OIIO::geterror();
         diags.error(kNoLoc,
                     fmt::format("cannot draw \"{}\" with the font \"{}\"{}", text, font,
                                 why.empty() ? std::string() : ": " + why),
@@ -226,15 +220,17 @@ std::optional<FloatImage> make_contact_sheet(const std::vector<ContactSheetCell>
     layout.row_headings.push_back(place(options.row_headings[j], pad, baseline, row_boxes[j]));
   }
 
-  OIIO::ImageBuf buf(OIIO::ImageSpec(sheet.width, sheet.height, 3, OIIO::TypeDesc::FLOAT),
-                     sheet.pixels.data());
+  std::string why;
+  const OiioModule* oiio = oiio_module(why);
+  if (!oiio) {
+    diags.error(kNoLoc, "cannot make the contact sheet: " + why);
+    return std::nullopt;
+  }
+  const std::vector<float> colour(options.text_color.begin(), options.text_color.end());
   for (const Text& t : texts) {
     if (t.text->empty()) continue;
-    if (!IBA::render_text(buf, t.x, t.baseline, *t.text, options.font_size, font,
-                          OIIO::cspan<float>(options.text_color.data(), 3), IBA::TextAlignX::Left,
-                          IBA::TextAlignY::Baseline, 0)) {
-      diags.error(kNoLoc, fmt::format("cannot draw \"{}\" on the contact sheet: {}", *t.text,
-                                      buf.geterror()));
+    if (!oiio->render_text(sheet, t.x, t.baseline, *t.text, options.font_size, font, colour, why)) {
+      diags.error(kNoLoc, fmt::format("cannot draw \"{}\" on the contact sheet: {}", *t.text, why));
       return std::nullopt;
     }
   }
