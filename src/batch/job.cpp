@@ -85,6 +85,7 @@ class Runner {
   std::optional<Scene> load() {
     scene::LoadOptions options;
     options.overrides = m_job.overrides;
+    options.include_dirs = m_job.include_dirs;
     Diagnostics loaded;
     std::optional<Scene> scene =
         m_job.scene_text ? scene::load_scene_text(m_job.scene_path, *m_job.scene_text, options,

@@ -244,6 +244,7 @@ class SweepRunner {
   std::optional<Scene> build_frame(const SweepFrame& frame, Diagnostics& out) {
     scene::LoadOptions options;
     options.overrides = m_job.overrides;
+    options.include_dirs = m_job.include_dirs;
     for (scene::ParamOverride& o : frame_overrides(m_result.params, frame)) {
       options.overrides.push_back(std::move(o));
     }

@@ -24,7 +24,8 @@ struct RenderFlags {
   int bit_depth = 0;
   bool debug_layers = false;
   std::string debug_light;
-  bool werror = false;  // warnings are errors
+  bool werror = false;                    // warnings are errors
+  std::vector<std::string> include_dirs;  // -I
   Verbosity verbosity = Verbosity::normal;
 };
 
@@ -62,6 +63,7 @@ struct CheckArgs {
   std::vector<std::string> sets;
   std::string ocio;
   bool werror = false;
+  std::vector<std::string> include_dirs;  // -I
   Verbosity verbosity = Verbosity::normal;
 };
 

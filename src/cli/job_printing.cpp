@@ -32,6 +32,7 @@ bool job_from_flags(const RenderFlags& f, batch::Job& job) {
   job.debug_light = f.debug_light;
   job.threads = f.threads;
   job.warnings_as_errors = f.werror;
+  job.include_dirs = include_path(f.include_dirs);
   return true;
 }
 
@@ -79,6 +80,18 @@ void print_verbose(const std::string& scene_path, const batch::JobResult& r) {
 std::string env_ocio() {
   const char* env = std::getenv("OCIO");
   return env ? env : "";
+}
+
+std::vector<std::string> include_path(const std::vector<std::string>& flags) {
+  std::vector<std::string> dirs = flags;
+  const char* env = std::getenv("GLINT_PATH");
+  for (std::string_view rest = env ? env : ""; !rest.empty();) {
+    const size_t colon = rest.find(':');
+    const std::string_view dir = rest.substr(0, colon);
+    if (!dir.empty()) dirs.emplace_back(dir);
+    rest = colon == std::string_view::npos ? std::string_view() : rest.substr(colon + 1);
+  }
+  return dirs;
 }
 
 void print_diagnostics(const batch::JobResult& result) {

@@ -28,6 +28,9 @@ void print_verbose(const std::string& scene_path, const batch::JobResult& result
 
 // The value of $OCIO, or empty.
 std::string env_ocio();
+// The include search path: the -I folders, then those of $GLINT_PATH (colon-separated, empty
+// pieces skipped).
+std::vector<std::string> include_path(const std::vector<std::string>& flags);
 
 // Prints every diagnostic of `result` to stderr, like a compiler; one without a file is
 // prefixed "glint: ".

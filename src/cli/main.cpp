@@ -53,6 +53,10 @@ void add_render_flags(CLI::App* cmd, RenderFlags& f) {
                               "Override a scene parameter: NAME=VALUE (may "
                               "repeat)"))
       ->type_name("NAME=VALUE");
+  one_per_use(cmd->add_option("-I,--include-dir", f.include_dirs,
+                              "Search DIR for includes after the including file's folder (may "
+                              "repeat; then $GLINT_PATH)"))
+      ->type_name("DIR");
   cmd->add_option("--threads", f.threads, "Render threads in all (default: all cores)")
       ->check(CLI::Range(1, 1024));
   cmd->add_option("--ocio", f.ocio, "OpenColorIO config file (default: $OCIO, else built-in)")
@@ -165,6 +169,10 @@ int main(int argc, char** argv) {
                    "built-in)")
       ->type_name("CONFIG");
   check->add_flag("--werror", c.werror, "Treat warnings as errors (exit 2)");
+  one_per_use(check->add_option("-I,--include-dir", c.include_dirs,
+                                "Search DIR for includes after the including file's folder (may "
+                                "repeat; then $GLINT_PATH)"))
+      ->type_name("DIR");
   auto* cq = check->add_flag("-q,--quiet")->description("Print only errors");
 
   DepsArgs d;

@@ -104,6 +104,7 @@ int run_sweep(const SweepArgs& args) {
   job.param_flags = args.params;
   job.mode = args.zip ? batch::SweepMode::zip : batch::SweepMode::grid;
   if (!parse_sets(f.sets, job.overrides)) return kExitScene;
+  job.include_dirs = include_path(f.include_dirs);
   job.pattern = args.pattern;
   job.sheet = args.sheet;
   job.manifests = args.manifests;

@@ -39,6 +39,8 @@ struct Job {
   // RenderOptions until the thread arena becomes an explicit input of render.
   int threads = 0;
   bool warnings_as_errors = false;  // --werror
+  // Folders searched for includes after the including file's (-I, then $GLINT_PATH).
+  std::vector<std::string> include_dirs;
   // Batch: skip the render when every output exists and records this job's input hash
   // (glint:input_hash); false (--force, glint render) renders anyway.
   bool skip_up_to_date = false;

@@ -31,6 +31,7 @@ struct SweepJob {
   std::vector<std::string> param_flags;  // NAME=VALUES of each --param, in order
   SweepMode mode = SweepMode::grid;
   std::vector<scene::ParamOverride> overrides;  // --set, for every frame; not a swept name
+  std::vector<std::string> include_dirs;        // -I, then $GLINT_PATH
   std::string pattern;                          // -o; empty: default_sweep_pattern
   std::string sheet;                            // --sheet FILE; empty: none
   std::vector<std::string> manifests;           // --manifest FILE, each .csv or .json

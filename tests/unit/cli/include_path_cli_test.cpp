@@ -1,0 +1,76 @@
+// The include search path on the command line: -I folders, then $GLINT_PATH, both after the
+// including file's own folder.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace fs = std::filesystem;
+
+namespace glint {
+namespace {
+
+struct Outcome {
+  int code = -1;
+  std::string err;
+};
+
+std::string slurp(const fs::path& p) {
+  std::ifstream f(p);
+  std::stringstream s;
+  s << f.rdbuf();
+  return s.str();
+}
+
+void write(const fs::path& p, const std::string& text) {
+  fs::create_directories(p.parent_path());
+  std::ofstream(p) << text;
+}
+
+// Runs `glint check` in `dir` with `env` (VAR=VALUE or empty) and `args`.
+Outcome check(const fs::path& dir, const std::string& env, const std::string& args) {
+  const fs::path err = dir / "err.txt";
+  const std::string cmd = "cd '" + dir.string() + "' && env -u OCIO -u GLINT_PATH " + env + " '" +
+                          GLINT_EXE + "' check -q " + args + " 2>'" + err.string() + "' </dev/null";
+  const int status = std::system(cmd.c_str());
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(err)};
+}
+
+class IncludePath : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir = fs::path(GLINT_BINARY_DIR) / "include_path_cli_test";
+    fs::remove_all(dir);
+    write(dir / "scene" / "s.glint", "glint 1\ninclude \"lib.glint\"\n");
+    write(dir / "first" / "lib.glint", "glint 1\nmaterial shared { diffuse [1 0 0] }\n");
+    write(dir / "second" / "lib.glint", "glint 1\nbroken here\n");
+  }
+  fs::path dir;
+};
+
+TEST_F(IncludePath, WithoutASearchPathTheIncludeIsMissing) {
+  const Outcome r = check(dir, "", "scene/s.glint");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("cannot read included file \"lib.glint\""), std::string::npos) << r.err;
+}
+
+TEST_F(IncludePath, DashIFindsTheInclude) {
+  const Outcome r = check(dir, "", "-I first scene/s.glint");
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(r.err, "");
+}
+
+TEST_F(IncludePath, GlintPathIsSearchedAfterDashI) {
+  // -I first wins over $GLINT_PATH's broken copy; $GLINT_PATH alone finds the broken one.
+  EXPECT_EQ(check(dir, "GLINT_PATH=second", "-I first scene/s.glint").code, 0);
+  const Outcome r = check(dir, "GLINT_PATH=:second:", "scene/s.glint");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("second/lib.glint:2:1: error"), std::string::npos) << r.err;
+}
+
+}  // namespace
+}  // namespace glint
