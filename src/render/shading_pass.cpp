@@ -4,6 +4,7 @@
 #include <tbb/parallel_for.h>
 
 #include <array>
+#include <utility>
 
 #include "glint/core/error.h"
 #include "glint/raster/sample_pattern.h"
@@ -232,6 +233,7 @@ RegionCounts shade_region(const ShadingState& state, const VisibleFrame& frame, 
     const Material& material = back ? o.back : o.front;
     const shade::Fetch fetch = model.fetch;
     const bool points = fetch == shade::Fetch::computed || extra > 0;
+    const bool footprint = model.needs_footprint && fetch == shade::Fetch::computed;
     const FrameVector<vec3>& vertex_colours = back ? state.vertex_back : state.vertex_front;
     const FrameVector<vec3>& face_colours = back ? state.face_back : state.face_front;
     for (size_t k = 0; k < n; ++k) {
@@ -245,6 +247,15 @@ RegionCounts shade_region(const ShadingState& state, const VisibleFrame& frame, 
         pts.px[k] = s.p.x, pts.py[k] = s.p.y, pts.pz[k] = s.p.z;
         pts.nx[k] = s.n.x, pts.ny[k] = s.n.y, pts.nz[k] = s.n.z;
       }
+      if (footprint) {  // the same triangle's plane one pixel right and one pixel down
+        for (auto [d, to] : {std::pair(vec2(1.0f, 0.0f), &scratch.right),
+                             std::pair(vec2(0.0f, 1.0f), &scratch.down)}) {
+          const glm::dvec3 bd = barycentrics(frame, t, r.pos + d, width, height);
+          const SurfacePoint s = surface_point(frame, fetch, t, idx, bd, back);
+          to->px[k] = s.p.x, to->py[k] = s.p.y, to->pz[k] = s.p.z;
+          to->nx[k] = s.n.x, to->ny[k] = s.n.y, to->nz[k] = s.n.z;
+        }
+      }
       if (fetch == shade::Fetch::computed) continue;  // the model runs over the batch below
       const vec3 c = fetch == shade::Fetch::face        ? face_colours[t]
                      : fetch == shade::Fetch::provoking ? vertex_colours[idx[2]]
@@ -253,9 +264,13 @@ RegionCounts shade_region(const ShadingState& state, const VisibleFrame& frame, 
       out[0] = c.r, out[1] = c.g, out[2] = c.b;
     }
     if (fetch == shade::Fetch::computed) {
-      const shade::SurfaceBatch batch{{pts.px.data(), pts.py.data(), pts.pz.data(), pts.nx.data(),
-                                       pts.ny.data(), pts.nz.data(), n},
-                                      &material};
+      auto batch_of = [n](const PointScratch& p) {
+        return shade::PointBatch{
+            p.px.data(), p.py.data(), p.pz.data(), p.nx.data(), p.ny.data(), p.nz.data(), n};
+      };
+      const shade::PointBatch right = batch_of(scratch.right), down = batch_of(scratch.down);
+      const shade::SurfaceBatch batch{batch_of(pts), &material, footprint ? &right : nullptr,
+                                      footprint ? &down : nullptr};
       model.shade(state.context, batch, {pts.r.data(), pts.g.data(), pts.b.data()});
       for (size_t k = 0; k < n; ++k) {
         float* out = &colour[(i + k) * stride];

@@ -73,6 +73,7 @@ struct TileScratch {
   std::vector<uint8_t> empty;  // per tile pixel: samples that see the background
   std::vector<float> colour;   // per request: RGB (+ debug channels)
   PointScratch points;
+  PointScratch right, down;  // the footprint (one pixel right, down) where a model asks
 };
 
 struct RegionCounts {

@@ -22,9 +22,15 @@ namespace glint::shade {
 // Eye-space surface points of one material and one facing (the back face of a two-sided
 // model already has its back material and negated normal). Point i is points.p*[i] with
 // normal points.n*[i].
+// dx/dy, given only to models whose traits row sets needs_footprint (else null): the same
+// triangle's surface point one pixel right (pos + (1, 0)) and one pixel down (pos + (0, 1))
+// of point i, at index i, with the same facing (the screen-space footprint, as a GPU's
+// derivatives of a quad; the points may lie just outside the triangle, on its plane).
 struct SurfaceBatch {
   PointBatch points;
   const Material* material = nullptr;
+  const PointBatch* dx = nullptr;
+  const PointBatch* dy = nullptr;
 };
 
 // Where a model writes its colours: out.r/g/b[i] for every point i of the batch.
@@ -64,6 +70,9 @@ struct ModelTraits {
   Fetch fetch;
   SpecularModel specular;  // the debug layers' specular term (and the GL models' own)
   ShadeFn shade;
+  // The model reads SurfaceBatch::dx/dy (cel's band edges, smoothed over one pixel); only
+  // LitAt::sample models may ask. The other models' batches stay as they were.
+  bool needs_footprint = false;
 };
 
 // The models (src/shade/model_*.cpp).
@@ -88,7 +97,8 @@ inline constexpr std::array<ModelTraits, 7> kModels = {{
      &shade_blinn_phong},
     {ShadingModel::gooch, "gooch", LitAt::sample, Fetch::computed, SpecularModel::reflection,
      &shade_gooch},
-    {ShadingModel::cel, "cel", LitAt::sample, Fetch::computed, SpecularModel::blinn, &shade_cel},
+    {ShadingModel::cel, "cel", LitAt::sample, Fetch::computed, SpecularModel::blinn, &shade_cel,
+     true},
 }};
 
 // A table a render uses (RenderOptions::models): kModels, or a copy with rows replaced.

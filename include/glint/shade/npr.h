@@ -1,6 +1,7 @@
 // The math of the non-photorealistic models gooch and cel (reference: npr.md §4.1, §4.4),
 // as pure functions of one light's terms, so the models (src/shade/model_gooch.cpp,
-// model_cel.cpp) and their tests share them. No pixels, no derivatives.
+// model_cel.cpp) and their tests share them. No pixels: cel's footprint w (the change of x
+// over one pixel) is an input.
 #pragma once
 
 #include "glint/scene/scene.h"
@@ -37,5 +38,21 @@ int cel_band(const CelRamp& ramp, float x);
 // The quantised diffuse colour of one light for diffuse intensity x: palette[band] with
 // thresholds (the palette replaces k_d), else k_d·band/bands.
 vec3 cel_diffuse(const CelRamp& ramp, vec3 diffuse, float x);
+
+// A step at threshold t smoothed over footprint w (w = |dx/dpx| + |dx/dpy|, the change of x
+// over one pixel): the linear ramp clamp((x − t)/w + 0.5, 0, 1), 0.5 on the threshold and
+// reaching 1 at t + w/2. w <= 0 or not finite (no footprint) gives the hard step [x >= t].
+float cel_step(float x, float t, float w);
+
+// cel_diffuse with its band edges smoothed by cel_step over footprint w: with thresholds
+// t_j, palette[0] + Σ_j cel_step(x, t_j, w)·(palette[j+1] − palette[j]) (indices clamped to
+// the palette); with N equal bands, k_d·(Σ_{j<N} cel_step(x, j/N, w) + [x >= 1])/N, the top
+// edge kept hard (band N is the single point x = 1, not a band to blend into).
+// w <= 0 or not finite returns cel_diffuse(ramp, diffuse, x) exactly.
+vec3 cel_diffuse_smooth(const CelRamp& ramp, vec3 diffuse, float x, float w);
+
+// The highlight's weight for a gated factor s = [n.l > 0]·k·(n.h)^shininess: the hard
+// [s > kCelSpecularThreshold] for w <= 0 (or not finite), else cel_step(s, threshold, w).
+float cel_specular_step(float s, float w);
 
 }  // namespace glint::shade

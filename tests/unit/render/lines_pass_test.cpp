@@ -205,5 +205,57 @@ TEST(NprRender, CelPalette) {
               expected);
 }
 
+// A cel sphere (2 bands, k_d = 1, no ambient or highlight) lit from +x, seen orthographically:
+// on the centre row n.l = n_x = X/R, so the band edge at n.l = 0.5 crosses the row at
+// X = R/2, and the footprint w = |dx/dpx| + |dx/dpy| is about 1/R_px: the edge is a ramp about
+// one pixel wide. Band 0 is 0, band 1 is 0.5; R_px = 29.
+const char* kCelSphere = R"(glint 1
+image  { size 64 64  background [0.9 0.9 0.9] }
+camera { projection orthographic  height 2.2  position [0 0 5]  look_at [0 0 0] }
+ambient [0 0 0]
+light key directional { direction [-1 0 0]  specular [0 0 0] }
+object s { icosphere 4  shading cel
+           material { ambient [0 0 0]  diffuse [1 1 1]  specular [0 0 0]  bands 2 } }
+)";
+
+TEST(NprRender, CelBandEdgeSpansAboutOnePixel) {
+  const FloatImage im = render(scene_from(kCelSphere), {}).image;
+  for (int y : {30, 32, 34}) {
+    int dark = 0, ramp = 0, lit = 0;
+    for (int x = 0; x < 64; ++x) {
+      const float v = rgb(im, x, y).r;
+      if (v == 0.9f) continue;  // background
+      EXPECT_GE(v, 0.0f);
+      EXPECT_LE(v, 0.5f);
+      if (v < 1e-4f)
+        ++dark;
+      else if (v > 0.5f - 1e-4f)
+        ++lit;
+      else
+        ++ramp;
+    }
+    EXPECT_GE(ramp, 1) << "row " << y;
+    EXPECT_LE(ramp, 3) << "row " << y;
+    EXPECT_GT(dark, 20) << "row " << y;
+    EXPECT_GT(lit, 5) << "row " << y;
+  }
+}
+
+TEST(NprRender, CelSmoothEdgesSameAtAnyThreadCountAndOnReshade) {
+  const Scene a = scene_from(kCelSphere);
+  RenderOptions one, four;
+  one.threads = 1;
+  four.threads = 4;
+  const RenderResult first = render(a, one);
+  const FloatImage b = render(a, four).image;
+  ASSERT_EQ(first.image.pixels.size(), b.pixels.size());
+  EXPECT_TRUE(std::equal(first.image.pixels.begin(), first.image.pixels.end(), b.pixels.begin()));
+  const Scene c = scene_from(replace(kCelSphere, "diffuse [1 1 1]", "diffuse [0.2 0.7 0.4]"));
+  const FloatImage re = reshade(*first.visible, c, {});
+  const FloatImage direct = render(c, {}).image;
+  ASSERT_EQ(re.pixels.size(), direct.pixels.size());
+  EXPECT_TRUE(std::equal(re.pixels.begin(), re.pixels.end(), direct.pixels.begin()));
+}
+
 }  // namespace
 }  // namespace glint::render

@@ -144,5 +144,69 @@ TEST(Cel, ModelQuantisesEachLightAndThresholdsTheHighlight) {
   expect_near(shade_one(ShadingModel::cel, m, {&l, 1}, vec3(0, 0, -1)), base);
 }
 
+TEST(Cel, StepIsARampOverTheFootprint) {
+  EXPECT_NEAR(cel_step(0.5f, 0.5f, 0.2f), 0.5f, kTol);  // on the threshold: the midpoint
+  EXPECT_NEAR(cel_step(0.6f, 0.5f, 0.2f), 1.0f, kTol);  // at t + w/2: the upper band
+  EXPECT_NEAR(cel_step(0.4f, 0.5f, 0.2f), 0.0f, kTol);  // at t - w/2: the lower band
+  EXPECT_NEAR(cel_step(0.55f, 0.5f, 0.2f), 0.75f, kTol);
+  EXPECT_EQ(cel_step(0.5f, 0.5f, 0.0f), 1.0f);  // w = 0: the hard step, t in the band above
+  EXPECT_EQ(cel_step(0.49f, 0.5f, 0.0f), 0.0f);
+  EXPECT_EQ(cel_step(0.5f, 0.5f, NAN), 1.0f);  // no usable footprint: hard
+  EXPECT_NEAR(cel_specular_step(0.5f, 0.2f), 0.5f, kTol);
+  EXPECT_EQ(cel_specular_step(0.5f, 0.0f), 0.0f);  // hard highlight: strictly above 0.5
+  EXPECT_EQ(cel_specular_step(0.51f, 0.0f), 1.0f);
+}
+
+TEST(Cel, SmoothDiffuseBlendsAdjacentBands) {
+  CelRamp r;
+  r.bands = 3;
+  const vec3 kd(0.9f, 0.6f, 0.3f);
+  const float third = 1.0f / 3.0f;
+  expect_near(cel_diffuse_smooth(r, kd, third, 0.1f), kd * (0.5f / 3.0f));
+  expect_near(cel_diffuse_smooth(r, kd, third + 0.05f, 0.1f), kd / 3.0f);
+  expect_near(cel_diffuse_smooth(r, kd, 1.0f, 0.1f), kd);  // the top edge stays hard
+  for (float x : {0.0f, 0.2f, third, 0.5f, 0.7f, 1.0f})
+    EXPECT_EQ(cel_diffuse_smooth(r, kd, x, 0.0f), cel_diffuse(r, kd, x)) << x;
+  CelRamp p;
+  p.thresholds = {0.3f, 0.7f};
+  p.palette = {vec3(0.1f), vec3(0.5f, 0.4f, 0.3f), vec3(0.9f)};
+  expect_near(cel_diffuse_smooth(p, vec3(1.0f), 0.3f, 0.2f), vec3(0.3f, 0.25f, 0.2f));
+  expect_near(cel_diffuse_smooth(p, vec3(1.0f), 0.5f, 0.2f), vec3(0.5f, 0.4f, 0.3f));
+  expect_near(cel_diffuse_smooth(p, vec3(1.0f), 0.75f, 0.2f), vec3(0.8f, 0.775f, 0.75f));
+}
+
+TEST(Cel, ModelSmoothsEdgesWithTheFootprint) {
+  Material m;
+  m.ambient = vec3(0.0f);
+  m.diffuse = vec3(0.8f, 0.4f, 0.2f);
+  m.specular = vec3(1.0f);
+  m.shininess = vec3(1.0f);  // the highlight factor is n.h = n.z, thresholded at 0.5 too
+  m.cel.bands = 4;
+  Light key;
+  key.type = LightType::directional;
+  key.direction = vec3(0, 0, -1);
+  const EyeLight l = to_eye(key, mat4(1.0f));
+  LightingInputs in;
+  in.scene_ambient = vec3(0.0f);
+  in.lights = {&l, 1};
+  // n.l = n.h = 0.5 at the point, 0.9 one pixel right, 0.3 one pixel down: w = 0.4 + 0.2.
+  auto normal = [](float z) { return vec3(std::sqrt(1.0f - z * z), 0.0f, z); };
+  const vec3 n = normal(0.5f), nr = normal(0.9f), nd = normal(0.3f);
+  const float zero = 0.0f;
+  const PointBatch right{&zero, &zero, &zero, &nr.x, &nr.y, &nr.z, 1};
+  const PointBatch down{&zero, &zero, &zero, &nd.x, &nd.y, &nd.z, 1};
+  const PointBatch at{&zero, &zero, &zero, &n.x, &n.y, &n.z, 1};
+  float r = -1, g = -1, b = -1;
+  traits(ShadingModel::cel).shade({&in, false}, {at, &m, &right, &down}, {&r, &g, &b});
+  // Steps at 1/4, 1/2, 3/4: (0.25/0.6 + 0.5) + 0.5 + (-0.25/0.6 + 0.5) = 1.5 of 4 bands; the
+  // highlight on its threshold: half of it.
+  expect_near(vec3(r, g, b), m.diffuse * 0.375f + vec3(0.5f));
+  // Without the footprint: the hard bands (2 of 4) and no highlight (0.5 is not above 0.5).
+  traits(ShadingModel::cel).shade({&in, false}, {at, &m}, {&r, &g, &b});
+  expect_near(vec3(r, g, b), m.diffuse * 0.5f);
+  EXPECT_TRUE(traits(ShadingModel::cel).needs_footprint);
+  EXPECT_FALSE(traits(ShadingModel::phong).needs_footprint);
+}
+
 }  // namespace
 }  // namespace glint::shade
