@@ -22,8 +22,58 @@ constexpr uint32_t kMaxEchoColumns = 100;
 constexpr uint32_t kEchoContext = 40;
 static_assert(kEchoContext < kMaxEchoColumns);
 
+// Stored messages and hints longer than this many bytes are cut (at a character boundary)
+// and end in "…": a 1 MB identifier must not print a 1 MB line.
+constexpr size_t kMaxMessageBytes = 512;
+
+// Code points a terminal would act on rather than show: C0 and C1 controls, DEL, the line
+// and paragraph separators and the bidirectional overrides and isolates (text that reads
+// differently from what it is).
+bool is_unsafe(char32_t cp) {
+  return cp < 0x20 || (cp >= 0x7f && cp <= 0x9f) || cp == 0x2028 || cp == 0x2029 ||
+         (cp >= 0x202a && cp <= 0x202e) || (cp >= 0x2066 && cp <= 0x2069);
+}
+
+// The printable form of the character at s[i], and its length in bytes: itself when it is
+// valid UTF-8 and safe, `\xHH` for a control byte or a byte that is not valid UTF-8, and
+// `\u{HHHH}` for the other unsafe code points.
+std::string shown_char(std::string_view s, size_t i, size_t& length) {
+  char32_t cp = 0;
+  length = decode_utf8(s, i, cp);
+  if (length == 0) {
+    length = 1;
+    return fmt::format("\\x{:02X}", static_cast<unsigned char>(s[i]));
+  }
+  if (!is_unsafe(cp)) return std::string(s.substr(i, length));
+  if (cp < 0x80) return fmt::format("\\x{:02X}", uint32_t(cp));
+  return fmt::format("\\u{{{:X}}}", uint32_t(cp));
+}
+
+// `s` with every unsafe or invalid character escaped (shown_char).
+std::string printable(std::string_view s) {
+  std::string out;
+  out.reserve(s.size());
+  for (size_t i = 0; i < s.size();) {
+    size_t n = 0;
+    out += shown_char(s, i, n);
+    i += n;
+  }
+  return out;
+}
+
+// `s` cut to at most kMaxMessageBytes (plus the ellipsis) without splitting a character.
+std::string bounded(std::string s) {
+  if (s.size() <= kMaxMessageBytes) return s;
+  size_t end = kMaxMessageBytes;
+  while (end > 0 && (static_cast<unsigned char>(s[end]) & 0xc0) == 0x80) --end;
+  s.resize(end);
+  s += "\u2026";
+  return s;
+}
+
 // A source line made printable: tabs expanded, control characters and invalid UTF-8 bytes
-// shown as '?'. `columns[i]` is the display column (0-based) of byte i; columns[size] = end.
+// escaped (shown_char). `columns[i]` is the display column (0-based) of byte i;
+// columns[size] = end.
 struct DisplayLine {
   std::string text;
   std::vector<uint32_t> columns;
@@ -46,19 +96,21 @@ DisplayLine make_display_line(std::string_view line) {
       ++i;
       continue;
     }
-    size_t n = utf8_length(line, i);
-    if (n <= 1 && (b < 0x20 || b == 0x7f || n == 0)) {
-      d.columns[i] = col;
-      d.offsets.push_back(d.text.size());
-      d.text += '?';
-      ++col;
-      ++i;
-      continue;
-    }
+    size_t n = 0;
+    const std::string shown = shown_char(line, i, n);
     for (size_t k = 0; k < n; ++k) d.columns[i + k] = col;
-    d.offsets.push_back(d.text.size());
-    d.text.append(line.substr(i, n));
-    ++col;  // one column per code point (no East Asian wide characters in scene keywords)
+    if (shown.size() == n && (n > 1 || b >= 0x20)) {
+      d.offsets.push_back(d.text.size());
+      d.text += shown;
+      ++col;  // one column per code point (no East Asian wide characters in scene keywords)
+    } else {
+      // An escape: one column per ASCII character of it.
+      for (char c : shown) {
+        d.offsets.push_back(d.text.size());
+        d.text += c;
+        ++col;
+      }
+    }
     i += n;
   }
   d.columns[line.size()] = col;
@@ -80,7 +132,7 @@ const char* severity_name(Severity s) {
 
 std::string location_prefix(FileLoc loc, const SourceManager& sources) {
   if (loc.file == FileLoc::kNoFile || loc.file >= sources.file_count()) return {};
-  const std::string& name = sources.name(loc.file);
+  const std::string name = printable(sources.name(loc.file));
   if (loc.line == 0) return name + ": ";
   return fmt::format("{}:{}:{}: ", name, loc.line, loc.column);
 }
@@ -91,18 +143,19 @@ void Diagnostics::error(FileLoc loc, std::string message, std::string hint) {
   ++m_error_count;
   m_dropping = m_error_count > kMaxErrors;
   if (m_dropping) return;
-  m_items.push_back({Severity::error, loc, std::move(message), std::move(hint)});
+  m_items.push_back({Severity::error, loc, bounded(std::move(message)), bounded(std::move(hint))});
 }
 
 void Diagnostics::warning(FileLoc loc, std::string message, std::string hint) {
   m_dropping = m_error_count >= kMaxErrors;
   if (m_dropping) return;
-  m_items.push_back({Severity::warning, loc, std::move(message), std::move(hint)});
+  m_items.push_back(
+      {Severity::warning, loc, bounded(std::move(message)), bounded(std::move(hint))});
 }
 
 void Diagnostics::note(FileLoc loc, std::string message) {
   if (m_dropping) return;  // notes belong to the diagnostic before them
-  m_items.push_back({Severity::note, loc, std::move(message), {}});
+  m_items.push_back({Severity::note, loc, bounded(std::move(message)), {}});
 }
 
 void Diagnostics::append(const Diagnostics& other) {
@@ -129,7 +182,7 @@ std::string format_diagnostic(const Diagnostic& d, const SourceManager& sources)
   std::string out = location_prefix(d.loc, sources);
   out += severity_name(d.severity);
   out += ": ";
-  out += d.message;
+  out += printable(d.message);
   out += '\n';
   if (d.loc.valid() && d.loc.file < sources.file_count()) {
     std::string_view line = sources.line_text(d.loc.file, d.loc.line);
@@ -161,7 +214,7 @@ std::string format_diagnostic(const Diagnostic& d, const SourceManager& sources)
     out.append(end_col - start_col - 1, '~');
     out += '\n';
   }
-  if (!d.hint.empty()) out += "hint: " + d.hint + "\n";
+  if (!d.hint.empty()) out += "hint: " + printable(d.hint) + "\n";
   // The include chain of the file the diagnostic is in, innermost first. Bounded by the file
   // count so that a corrupt chain cannot loop.
   if (d.loc.file != FileLoc::kNoFile && d.loc.file < sources.file_count()) {

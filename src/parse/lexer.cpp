@@ -263,6 +263,13 @@ class Lexer {
         ++m_pos;
         continue;
       }
+      if ((b < 0x20 && b != '\t') || b == 0x7f) {
+        m_diags.error(loc_at(m_pos, 1), fmt::format("control character 0x{:02X} in string", b),
+                      "write \\n or \\t for a line break or a tab");
+        ok = false;
+        ++m_pos;
+        continue;
+      }
       if (b < 0x80) {
         value += c;
         ++m_pos;

@@ -51,6 +51,28 @@ FileLoc span(FileLoc a, FileLoc b) {
   return a;
 }
 
+// True when the first token of `text` (after a byte-order mark, whitespace and comments) is
+// the word `glint`: the test an included file passes before any of it is lexed or echoed.
+bool starts_with_version_line(std::string_view text) {
+  size_t i = text.substr(0, 3) == "\xEF\xBB\xBF" ? 3 : 0;
+  while (i < text.size()) {
+    const char c = text[i];
+    if (c == ' ' || c == '\t' || c == '\r' || c == '\n') {
+      ++i;
+    } else if (text.substr(i, 2) == "//") {
+      i = text.find('\n', i);
+    } else if (text.substr(i, 2) == "/*") {
+      i = text.find("*/", i + 2);
+      if (i != std::string_view::npos) i += 2;
+    } else {
+      break;
+    }
+  }
+  if (i >= text.size() || text.substr(i, 5) != "glint") return false;
+  const char after = i + 5 < text.size() ? text[i + 5] : ' ';
+  return after == ' ' || after == '\t' || after == '\r' || after == '\n';
+}
+
 class FileParser {
  public:
   FileParser(uint32_t file, SourceManager& sources, Diagnostics& diags, int include_depth,
@@ -452,9 +474,16 @@ class FileParser {
     std::string error;
     std::optional<uint32_t> id = m_sources.load(display, include_loc, kMaxSourceBytes, error);
     if (!id) {
-      m_diags.error(path_tok.loc,
-                    fmt::format("cannot read included file \"{}\": {}", display, error),
-                    "include paths are relative to the including file");
+      m_diags.error(
+          path_tok.loc, fmt::format("cannot read included file \"{}\": {}", display, error),
+          m_sources.over_budget() ? "" : "include paths are relative to the including file");
+      return;
+    }
+    // A file that is not a scene is refused before it is lexed, so that no diagnostic quotes
+    // it (an include of /etc/shadow must not print its first lines).
+    if (!starts_with_version_line(m_sources.text(*id))) {
+      m_diags.error(path_tok.loc, fmt::format("included file \"{}\" is not a glint scene", display),
+                    fmt::format("a scene file starts with the line \"glint {}\"", kFormatVersion));
       return;
     }
     FileParser sub(*id, m_sources, m_diags, m_include_depth + 1);

@@ -36,12 +36,13 @@ struct PendingMaterial {
 };
 
 struct BuildContext {
-  BuildContext(const ast::Document& doc, const LoadOptions& options, SourceManager& source_files,
-               Diagnostics& diagnostics)
-      : sources(source_files),
+  BuildContext(const ast::Document& doc, const LoadOptions& load_options,
+               SourceManager& source_files, Diagnostics& diagnostics)
+      : options(load_options),
+        sources(source_files),
         diags(diagnostics),
         values(diagnostics),
-        params(doc, options, source_files, diagnostics) {}
+        params(doc, load_options, source_files, diagnostics) {}
 
   // Value `i` of entry `e` itself (a block's header: `light NAME TYPE`, `icosphere 3`) with
   // its $parameters substituted; nullopt when the parser reported `e`, or after an error.
@@ -57,6 +58,12 @@ struct BuildContext {
   std::shared_ptr<const geom::Mesh> cached(const std::string& key,
                                            const std::function<geom::Mesh()>& make);
 
+  // Adds the `triangles` geometry `g` will make to the frame's count, before it is made.
+  // False when the frame is over its budget: an error at `g` the first time, and after it
+  // every geometry is refused untessellated (geometry.cpp).
+  bool claim_triangles(const ast::Entry& g, uint64_t triangles);
+
+  const LoadOptions& options;
   SourceManager& sources;
   Diagnostics& diags;
   Values values;
@@ -70,6 +77,7 @@ struct BuildContext {
   std::map<std::string, std::shared_ptr<const geom::Mesh>> meshes;
   uint64_t frame_triangles = 0;
   bool reported_frame_budget = false;
+  uint64_t expression_work = 0;  // heightfield expression nodes × vertices so far
 };
 
 }  // namespace glint::scene

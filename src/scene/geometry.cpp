@@ -11,6 +11,19 @@
 
 namespace glint::scene {
 
+bool BuildContext::claim_triangles(const ast::Entry& g, uint64_t triangles) {
+  if (reported_frame_budget) return false;
+  frame_triangles += triangles;
+  if (frame_triangles <= options.max_frame_triangles) return true;
+  reported_frame_budget = true;
+  diags.error(g.loc,
+              fmt::format("with this object the scene has {} triangles; a frame may have at "
+                          "most {}",
+                          frame_triangles, options.max_frame_triangles),
+              "use fewer or coarser objects, or raise the limit with --max-triangles N");
+  return false;
+}
+
 namespace {
 
 // False (with an error at `at`) when a procedural mesh of `triangles` is over the budget.
@@ -136,6 +149,7 @@ std::shared_ptr<const geom::Mesh> build_mesh(const ast::Entry& g, bool flat, Bui
     ok = false;
   }
   if (!ok || !consistent(g, *positions, *idx, normals, normals_e, smoothing_e, cx)) return nullptr;
+  if (!cx.claim_triangles(g, idx->size() / 3)) return nullptr;
   if (flat) {
     // Flat shading lights each triangle with its face normal.
     for (const ast::Entry* e : {normals_e, smoothing_e}) {
@@ -172,7 +186,7 @@ std::shared_ptr<const geom::Mesh> build_geometry(const ast::Entry& g, geom::Sphe
   const ast::Value& v = *header;
   if (g.key == "icosphere") {
     auto n = val.integer(v, "icosphere", 0, kMaxIcosphereSubdiv);
-    if (!n) return nullptr;
+    if (!n || !cx.claim_triangles(g, uint64_t(20) << (2 * *n))) return nullptr;
     return cx.cached(fmt::format("icosphere {} {}", *n, int(sn)),
                      [&] { return icosphere(*n, sn); });
   }
@@ -180,15 +194,17 @@ std::shared_ptr<const geom::Mesh> build_geometry(const ast::Entry& g, geom::Sphe
     auto n = val.integer(v, g.key, 1, kMaxGridSubdiv);
     if (!n) return nullptr;
     const bool is_plane = g.key == "plane";
-    if (!mesh_budget(v, g.key, uint64_t(is_plane ? 2 : 12) * uint64_t(*n) * uint64_t(*n), cx.diags))
+    const uint64_t triangles = uint64_t(is_plane ? 2 : 12) * uint64_t(*n) * uint64_t(*n);
+    if (!mesh_budget(v, g.key, triangles, cx.diags) || !cx.claim_triangles(g, triangles))
       return nullptr;
     return cx.cached(fmt::format("{} {}", g.key, *n),
                      [&] { return is_plane ? plane(*n) : cube(*n); });
   }
   if (g.key == "cylinder" || g.key == "cone") {
     auto n = val.integer(v, g.key, 3, kMaxRadialSegments);
-    if (!n) return nullptr;
     const bool is_cylinder = g.key == "cylinder";
+    // A cylinder: a band of 2 per segment and two caps; a cone: its side and one cap.
+    if (!n || !cx.claim_triangles(g, uint64_t(is_cylinder ? 4 : 2) * uint64_t(*n))) return nullptr;
     return cx.cached(fmt::format("{} {}", g.key, *n),
                      [&] { return is_cylinder ? cylinder(*n) : cone(*n); });
   }
@@ -201,6 +217,8 @@ std::shared_ptr<const geom::Mesh> build_geometry(const ast::Entry& g, geom::Sphe
     auto rings = val.integer(v.elements[1], "uv_sphere", 2, kMaxRadialSegments);
     if (!s || !rings || !mesh_budget(v, "uv_sphere", 2 * uint64_t(*s) * uint64_t(*rings), cx.diags))
       return nullptr;
+    // Two fans of `s` at the poles and rings - 2 bands of 2 per segment between them.
+    if (!cx.claim_triangles(g, 2 * uint64_t(*s) * uint64_t(*rings - 1))) return nullptr;
     return cx.cached(fmt::format("uv_sphere {} {}", *s, *rings),
                      [&] { return uv_sphere(*s, *rings); });
   }
@@ -214,7 +232,8 @@ std::shared_ptr<const geom::Mesh> build_geometry(const ast::Entry& g, geom::Sphe
     auto mr = val.positive(v.elements[2], "torus");
     auto nr = val.positive(v.elements[3], "torus");
     if (!ms || !ns || !mr || !nr ||
-        !mesh_budget(v, "torus", 2 * uint64_t(*ms) * uint64_t(*ns), cx.diags))
+        !mesh_budget(v, "torus", 2 * uint64_t(*ms) * uint64_t(*ns), cx.diags) ||
+        !cx.claim_triangles(g, 2 * uint64_t(*ms) * uint64_t(*ns)))
       return nullptr;
     return cx.cached(fmt::format("torus {} {} {} {}", *ms, *ns, *mr, *nr),
                      [&] { return torus(*ms, *ns, float(*mr), float(*nr)); });

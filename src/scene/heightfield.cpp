@@ -2,6 +2,7 @@
 // of heights (read through io/, channel 0 only) with one vertex per pixel.
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 
@@ -14,8 +15,8 @@ namespace glint::scene {
 
 namespace {
 
-std::shared_ptr<const geom::Mesh> expression_heightfield(const ast::Value& v, int n,
-                                                         BuildContext& cx) {
+std::shared_ptr<const geom::Mesh> expression_heightfield(const ast::Entry& g, const ast::Value& v,
+                                                         int n, BuildContext& cx) {
   std::vector<ExpressionError> errors;
   std::optional<Expression> expr = Expression::parse(v.text, errors);
   for (const ExpressionError& e : errors) {
@@ -23,7 +24,27 @@ std::shared_ptr<const geom::Mesh> expression_heightfield(const ast::Value& v, in
   }
   if (!expr) return nullptr;
   const std::string key = fmt::format("heightfield {} {}", n, v.text);
+  if (!cx.claim_triangles(g, 2 * uint64_t(n) * uint64_t(n))) return nullptr;
   if (auto it = cx.meshes.find(key); it != cx.meshes.end()) return it->second;
+  // The evaluation budget, checked before the first vertex: every vertex runs every node.
+  const uint64_t vertices = uint64_t(n + 1) * uint64_t(n + 1);
+  const uint64_t work = uint64_t(expr->node_count()) * vertices;
+  if (work > cx.options.max_expression_work -
+                 std::min(cx.expression_work, cx.options.max_expression_work)) {
+    cx.diags.error(
+        v.loc,
+        fmt::format("height expression of {} nodes at {} vertices is {} "
+                    "evaluations{}; the limit is {}",
+                    expr->node_count(), vertices, work,
+                    cx.expression_work > 0 ? fmt::format(" ({} with the heightfields before it)",
+                                                         cx.expression_work + work)
+                                           : "",
+                    cx.options.max_expression_work),
+        "use a smaller subdiv or a shorter expression, or raise the limit with "
+        "--max-expression-work N");
+    return nullptr;
+  }
+  cx.expression_work += work;
   std::optional<std::pair<float, float>> bad_at;  // the first vertex without a finite height
   double bad_value = 0.0;
   geom::Mesh mesh = geom::heightfield(n, [&](float x, float z) {
@@ -51,8 +72,8 @@ std::shared_ptr<const geom::Mesh> expression_heightfield(const ast::Value& v, in
   return mesh_ptr;
 }
 
-std::shared_ptr<const geom::Mesh> image_heightfield(const ast::Value& v, double scale,
-                                                    BuildContext& cx) {
+std::shared_ptr<const geom::Mesh> image_heightfield(const ast::Entry& g, const ast::Value& v,
+                                                    double scale, BuildContext& cx) {
   namespace fs = std::filesystem;
   const fs::path written(v.text);
   const fs::path full = written.is_absolute()
@@ -62,7 +83,9 @@ std::shared_ptr<const geom::Mesh> image_heightfield(const ast::Value& v, double 
                             "image paths are relative to the scene file"};
   const std::string& path = src.path;
   const std::string key = fmt::format("heightfield image {} {}", path, scale);
-  if (auto it = cx.meshes.find(key); it != cx.meshes.end()) return it->second;
+  if (auto it = cx.meshes.find(key); it != cx.meshes.end()) {
+    return cx.claim_triangles(g, it->second->triangle_count()) ? it->second : nullptr;
+  }
   const std::optional<io::ImageFileInfo> info = io::read_image_info(src, cx.diags);
   if (!info) return nullptr;
   if (info->width < 2 || info->height < 2 || info->width > kMaxHeightfieldImageSize ||
@@ -73,6 +96,10 @@ std::shared_ptr<const geom::Mesh> image_heightfield(const ast::Value& v, double 
                                path, info->width, info->height, kMaxHeightfieldImageSize,
                                kMaxHeightfieldImageSize),
                    "one pixel is one grid vertex");
+    return nullptr;
+  }
+  // Counted from the header, before a pixel is read.
+  if (!cx.claim_triangles(g, 2 * uint64_t(info->width - 1) * uint64_t(info->height - 1))) {
     return nullptr;
   }
   // Channel 0 only: R of an RGB(A) file, the grey value of a greyscale one.
@@ -170,7 +197,7 @@ std::shared_ptr<const geom::Mesh> build_heightfield(const ast::Entry& g, BuildCo
       ok = false;
     }
     if (!ok) return nullptr;
-    return image_heightfield(*image_v, scale, cx);
+    return image_heightfield(g, *image_v, scale, cx);
   }
   if (scale_e) {
     cx.diags.error(scale_e->loc, "\"scale\" applies only to image heightfields",
@@ -184,7 +211,7 @@ std::shared_ptr<const geom::Mesh> build_heightfield(const ast::Entry& g, BuildCo
     return nullptr;
   }
   if (!ok) return nullptr;
-  return expression_heightfield(*height_v, *subdiv, cx);
+  return expression_heightfield(g, *height_v, *subdiv, cx);
 }
 
 }  // namespace glint::scene

@@ -9,6 +9,18 @@ namespace glint::scene {
 
 namespace {
 
+// The flags that raise the budgets, named in the errors that report an excess.
+constexpr const char* kIncludesFlag = "--max-includes N";
+constexpr const char* kSourceBytesFlag = "--max-source-bytes N";
+
+// The source budget of this load, on top of what `sources` already holds.
+void set_source_budget(const LoadOptions& options, SourceManager& sources) {
+  const auto add = [](size_t a, size_t b) { return b > SIZE_MAX - a ? SIZE_MAX : a + b; };
+  sources.set_budget(add(sources.file_count(), options.max_include_files),
+                     add(sources.total_bytes(), options.max_source_bytes), kIncludesFlag,
+                     kSourceBytesFlag);
+}
+
 std::optional<Scene> parse_and_build(uint32_t file, const LoadOptions& options,
                                      SourceManager& sources, Diagnostics& diags) {
   ast::Document doc = parse::parse_document(file, sources, diags);
@@ -21,6 +33,7 @@ std::optional<Scene> parse_and_build(uint32_t file, const LoadOptions& options,
 
 std::optional<Scene> load_scene(const std::string& path, const LoadOptions& options,
                                 SourceManager& sources, Diagnostics& diags) {
+  set_source_budget(options, sources);
   std::string error;
   std::optional<uint32_t> file = sources.load(path, kNoLoc, parse::kMaxSourceBytes, error);
   if (!file) {
@@ -33,6 +46,7 @@ std::optional<Scene> load_scene(const std::string& path, const LoadOptions& opti
 std::optional<Scene> load_scene_text(const std::string& name, std::string text,
                                      const LoadOptions& options, SourceManager& sources,
                                      Diagnostics& diags) {
+  set_source_budget(options, sources);
   uint32_t file = sources.add(name, std::move(text));
   return parse_and_build(file, options, sources, diags);
 }

@@ -76,20 +76,6 @@ void transform(const ast::Entry& e, EntryReader& r, mat4& model, BuildContext& c
   }
 }
 
-// Adds the object's triangles to the frame's count: an error at the geometry the first time
-// the frame goes over its budget.
-void count_frame_triangles(const geom::Mesh& mesh, const ast::Entry& geometry, BuildContext& cx) {
-  cx.frame_triangles += mesh.triangle_count();
-  if (cx.frame_triangles > kMaxFrameTriangles && !cx.reported_frame_budget) {
-    cx.reported_frame_budget = true;
-    cx.diags.error(geometry.loc,
-                   fmt::format("with this object the scene has {} triangles; a frame may "
-                               "have at most {}",
-                               cx.frame_triangles, kMaxFrameTriangles),
-                   "use fewer or coarser objects");
-  }
-}
-
 }  // namespace
 
 void build_object(const ast::Entry& block, BuildContext& cx) {
@@ -179,7 +165,6 @@ void build_object(const ast::Entry& block, BuildContext& cx) {
   if (geometry && cx.diags.error_count() == errors_before) {
     o.mesh = build_geometry(*geometry, sn, flat, cx);
   }
-  if (o.mesh) count_frame_triangles(*o.mesh, *geometry, cx);
   if (pending) cx.pending.push_back(*pending);
   cx.scene.objects.push_back(std::move(o));
 }

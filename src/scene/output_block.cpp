@@ -12,6 +12,31 @@
 
 namespace glint::scene {
 
+namespace {
+
+// Confinement, as POV-Ray's I/O restrictions: the file an output block names must resolve
+// (symbolic links followed, `..` applied) to a path under the main scene file's folder.
+// False, with an error at `at`, when it does not.
+bool inside_scene_folder(const std::string& file, const ast::Value& at, BuildContext& cx) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::path dir = fs::path(cx.scene.source_path).parent_path();
+  const fs::path folder = fs::weakly_canonical(dir.empty() ? fs::path(".") : dir, ec);
+  const fs::path target = fs::weakly_canonical(dir / fs::path(file), ec);
+  const fs::path rel = ec ? fs::path("..") : target.lexically_relative(folder);
+  const bool inside = !rel.empty() && *rel.begin() != ".." && !rel.is_absolute();
+  if (inside) return true;
+  cx.diags.error(at.loc,
+                 fmt::format("output file \"{}\" is outside the scene's folder (it resolves to "
+                             "\"{}\")",
+                             file, (ec ? fs::path(file) : target).generic_string()),
+                 "a scene writes only under its own folder; give --allow-outside to let it "
+                 "write there, or use -o");
+  return false;
+}
+
+}  // namespace
+
 void build_output(const ast::Entry& block, BuildContext& cx) {
   OutputSettings& out = cx.scene.output;
   out.loc = block.loc;
@@ -32,6 +57,9 @@ void build_output(const ast::Entry& block, BuildContext& cx) {
     if (!s) continue;
     if (s->empty()) {
       cx.diags.error(v->loc, fmt::format("\"{}\" must not be empty", e.key));
+      continue;
+    }
+    if (e.key == "file" && !cx.options.allow_outside && !inside_scene_folder(*s, *v, cx)) {
       continue;
     }
     if (e.key == "file") file = &e, out.path = *s, out.file_loc = v->loc;

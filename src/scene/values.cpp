@@ -140,6 +140,13 @@ std::optional<double> Values::positive(const Value& v, std::string_view key) {
                   fmt::format("\"{}\" must be greater than 0, found {}", key, spelled(v, *n)));
     return std::nullopt;
   }
+  // The scene is float: a positive double below float's smallest normal number would become
+  // 0 or a denormal there (`near 1e-50` would make the object vanish).
+  if (*n < double(std::numeric_limits<float>::min())) {
+    m_diags.error(v.loc, fmt::format("\"{}\" is too small for a float: {}", key, spelled(v, *n)),
+                  "positive numbers must be at least 1.2e-38");
+    return std::nullopt;
+  }
   return n;
 }
 

@@ -8,6 +8,7 @@
 // (scene/expression.h) and reading heightfield images (through io/image_reader.h).
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -26,9 +27,18 @@ struct ParamOverride {
   std::string value_text;
 };
 
-struct LoadOptions {
-  std::vector<ParamOverride> overrides;
-};
+// Work budgets of one load, each checked before the work it bounds (format/SPEC.md, Limits).
+// The defaults let `glint check` of any input finish in seconds and in bounded memory; each
+// error that reports an excess names the LoadOptions field's command-line flag.
+//
+// Files one scene may read, itself and its includes (a fan-out of 2 per file, 16 deep, would
+// be 65535 files).
+inline constexpr size_t kMaxIncludeFiles = 1024;
+// Bytes of scene text over all those files together: one file's own limit.
+inline constexpr size_t kMaxTotalSourceBytes = size_t(16) << 20;
+// Heightfield expression nodes times grid vertices evaluated, over the whole scene: about 2
+// seconds of evaluation (a 40 KB expression at subdiv 4096 would be ~10^11).
+inline constexpr uint64_t kMaxExpressionWork = uint64_t(1) << 31;
 
 // Largest image side accepted: keeps width * height * samples * channels far from overflow
 // and catches typos such as `size 80000 600`.
@@ -44,10 +54,23 @@ static_assert(int64_t(kMaxHeightfieldImageSize) * kMaxHeightfieldImageSize < (in
 inline constexpr uint64_t kMaxFrameSamples = uint64_t(1) << 28;
 // triangles of one procedural mesh (a plane 4096 is exactly this; ~100 bytes each to render),
 inline constexpr uint64_t kMaxMeshTriangles = uint64_t(1) << 25;
-// and triangles of all objects together (instances of one mesh count each time).
+// and triangles of all objects together (instances of one mesh count each time); counted
+// from the primitives' parameters before anything is tessellated.
 inline constexpr uint64_t kMaxFrameTriangles = uint64_t(1) << 27;
 // Largest user mesh accepted inline: bigger meshes belong in a glTF file.
 inline constexpr size_t kMaxInlineMeshVertices = size_t(1) << 22;
+
+struct LoadOptions {
+  std::vector<ParamOverride> overrides;
+  // Budgets (the constants above are the defaults); each comment names the CLI flag.
+  size_t max_include_files = kMaxIncludeFiles;        // --max-includes N
+  size_t max_source_bytes = kMaxTotalSourceBytes;     // --max-source-bytes N
+  uint64_t max_expression_work = kMaxExpressionWork;  // --max-expression-work N
+  uint64_t max_frame_triangles = kMaxFrameTriangles;  // --max-triangles N
+  // Lets the output block's `file` name a path outside the scene file's folder
+  // (--allow-outside). Reads (includes, images) are never confined.
+  bool allow_outside = false;
+};
 
 // Builds the scene of `doc`. Returns nullopt when `diags` has errors (including ones that
 // were already there). Scene::source_path is the name of doc.file in `sources`.

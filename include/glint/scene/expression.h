@@ -47,6 +47,9 @@ class Expression {
   // The value at (x, z), in double precision; may be NaN or infinite (log(-1), 1/0).
   double evaluate(double x, double z) const;
 
+  // Instructions of the postfix code: the work of one evaluate() call, for budgets.
+  size_t node_count() const { return m_code.size(); }
+
   // The function names the language knows, for hints and documentation.
   static std::vector<std::string> function_names();
 

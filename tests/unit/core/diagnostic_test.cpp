@@ -51,8 +51,53 @@ TEST(Diagnostic, NonAsciiAndInvalidBytesKeepTheCaretInPlace) {
   Diagnostic d{Severity::error, FileLoc{f, 1, 8, 1}, "here", ""};
   EXPECT_EQ(format_diagnostic(d, sm),
             "u.glint:1:8: error: here\n"
-            "    1 | \"\xC3\xA9\" ? x\n"
-            "      |       ^\n");
+            "    1 | \"\xC3\xA9\" \\xFF x\n"
+            "      |          ^\n");
+  // The caret under an escaped byte spans its escape.
+  Diagnostic at_byte{Severity::error, FileLoc{f, 1, 6, 1}, "byte", ""};
+  EXPECT_EQ(format_diagnostic(at_byte, sm),
+            "u.glint:1:6: error: byte\n"
+            "    1 | \"\xC3\xA9\" \\xFF x\n"
+            "      |     ^~~~\n");
+}
+
+TEST(Diagnostic, EchoedLinesShowControlsAndInvalidUtf8Escaped) {
+  SourceManager sm;
+  // ESC, a C1 CSI (U+009B), a right-to-left override, a surrogate, a code point above
+  // U+10FFFF and a 3-byte overlong: none reaches the terminal as it is.
+  uint32_t f = sm.add("e.glint",
+                      "a\x1b[31m \xC2\x9B \xE2\x80\xAE \xED\xA0\x80 \xF4\x90\x80\x80 "
+                      "\xE0\x80\xAF z");
+  Diagnostic d{Severity::error, FileLoc{f, 1, 1, 1}, "m", ""};
+  EXPECT_EQ(format_diagnostic(d, sm),
+            "e.glint:1:1: error: m\n"
+            "    1 | a\\x1B[31m \\u{9B} \\u{202E} \\xED\\xA0\\x80 \\xF4\\x90\\x80\\x80 "
+            "\\xE0\\x80\\xAF z\n"
+            "      | ^\n");
+}
+
+TEST(Diagnostic, MessagesAndHintsAreEscaped) {
+  SourceManager sm;
+  Diagnostic d{Severity::error, kNoLoc, "unknown key \"a\x1b]0;pwned\x07\nb\xFF\"",
+               "did you mean \"\xE2\x80\xAE\"?"};
+  EXPECT_EQ(format_diagnostic(d, sm),
+            "error: unknown key \"a\\x1B]0;pwned\\x07\\x0Ab\\xFF\"\n"
+            "hint: did you mean \"\\u{202E}\"?\n");
+}
+
+TEST(Diagnostic, LongMessagesAreCutWithAnEllipsis) {
+  Diagnostics diags;
+  diags.error(kNoLoc, "unknown key \"" + std::string(1000000, 'k') + "\"", std::string(600, 'h'));
+  diags.warning(kNoLoc, std::string(513, 'w'));
+  diags.note(kNoLoc, std::string(512, 'n'));
+  ASSERT_EQ(diags.items().size(), 3u);
+  EXPECT_EQ(diags.items()[0].message, "unknown key \"" + std::string(499, 'k') + "\u2026");
+  EXPECT_EQ(diags.items()[0].hint, std::string(512, 'h') + "\u2026");
+  EXPECT_EQ(diags.items()[1].message, std::string(512, 'w') + "\u2026");
+  EXPECT_EQ(diags.items()[2].message, std::string(512, 'n'));  // at the limit: kept whole
+  // A cut never splits a character: a 2-byte é across byte 512 goes whole.
+  diags.error(kNoLoc, std::string(511, 'a') + "\xC3\xA9" + "tail");
+  EXPECT_EQ(diags.items()[3].message, std::string(511, 'a') + "\u2026");
 }
 
 TEST(Diagnostic, LongLinesAreCutAroundTheCaret) {

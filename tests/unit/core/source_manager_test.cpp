@@ -70,5 +70,35 @@ TEST(SourceManager, RefusesDevicesPipesAndLargeFiles) {
   EXPECT_EQ(sm.file_count(), 0u);
 }
 
+TEST(SourceManager, BudgetCountsFilesAndBytesBeforeReading) {
+  const auto dir = std::filesystem::temp_directory_path() / "glint_sm_budget";
+  std::filesystem::create_directories(dir);
+  const auto a = dir / "a.glint";
+  { std::ofstream(a) << std::string(100, 'a'); }
+  SourceManager sm;
+  sm.add("<text>", std::string(50, 't'));
+  sm.set_budget(3, 260, "--files", "--bytes");
+  std::string error;
+  ASSERT_TRUE(sm.load(a.string(), kNoLoc, 1024, error));
+  EXPECT_FALSE(sm.over_budget());
+  ASSERT_TRUE(sm.load(a.string(), kNoLoc, 1024, error));
+  EXPECT_EQ(sm.total_bytes(), 250u);
+  // The third file would be the fourth source, and 350 bytes.
+  EXPECT_FALSE(sm.load(a.string(), kNoLoc, 1024, error));
+  EXPECT_TRUE(sm.over_budget());
+  EXPECT_EQ(error, "the scene would read more than 3 files, the limit (--files raises it)");
+  sm.set_budget(10, 260, "--files", "--bytes");
+  EXPECT_FALSE(sm.load(a.string(), kNoLoc, 1024, error));
+  EXPECT_TRUE(sm.over_budget());
+  EXPECT_EQ(error,
+            "with this file the scene's sources would total 350 bytes, over the limit of 260 "
+            "(--bytes raises it)");
+  EXPECT_EQ(sm.file_count(), 3u);
+  // A failure of another kind is not a budget failure.
+  EXPECT_FALSE(sm.load((dir / "missing").string(), kNoLoc, 1024, error));
+  EXPECT_FALSE(sm.over_budget());
+  std::filesystem::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace glint
