@@ -19,10 +19,16 @@ namespace {
 // False, with an error at `at`, when it does not.
 bool inside_scene_folder(const std::string& file, const ast::Value& at, BuildContext& cx) {
   namespace fs = std::filesystem;
+  // absolute() first: weakly_canonical leaves a relative path whose first part does not
+  // exist relative.
+  const auto resolve = [](const fs::path& p, std::error_code& ec) {
+    const fs::path abs = fs::absolute(p, ec);
+    return ec ? p : fs::weakly_canonical(abs, ec);
+  };
   std::error_code ec;
   const fs::path dir = fs::path(cx.scene.source_path).parent_path();
-  const fs::path folder = fs::weakly_canonical(dir.empty() ? fs::path(".") : dir, ec);
-  const fs::path target = fs::weakly_canonical(dir / fs::path(file), ec);
+  const fs::path folder = resolve(dir.empty() ? fs::path(".") : dir, ec);
+  const fs::path target = ec ? fs::path(file) : resolve(dir / fs::path(file), ec);
   const fs::path rel = ec ? fs::path("..") : target.lexically_relative(folder);
   const bool inside = !rel.empty() && *rel.begin() != ".." && !rel.is_absolute();
   if (inside) return true;
@@ -59,9 +65,8 @@ void build_output(const ast::Entry& block, BuildContext& cx) {
       cx.diags.error(v->loc, fmt::format("\"{}\" must not be empty", e.key));
       continue;
     }
-    if (e.key == "file" && !cx.options.allow_outside && !inside_scene_folder(*s, *v, cx)) {
-      continue;
-    }
+    // An error, but the path is kept: the format checks below still apply to it.
+    if (e.key == "file" && !cx.options.allow_outside) inside_scene_folder(*s, *v, cx);
     if (e.key == "file") file = &e, out.path = *s, out.file_loc = v->loc;
     if (e.key == "colorspace") colorspace = &e, out.colorspace = *s, out.colorspace_loc = v->loc;
     if (e.key == "display") display = &e, out.display = *s, out.display_loc = v->loc;
