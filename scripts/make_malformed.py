@@ -212,15 +212,18 @@ def cases():
     # --- budgets ---------------------------------------------------------------------------
     c["budget_icosphere_count"] = BASE + "".join(
         "object o%d { icosphere 8 }\n" % i for i in range(120))
+    # One plane 1024 (2^21 triangles), tessellated once and instanced: the 65th is over 2^27.
     c["budget_plane_count"] = BASE + "".join(
-        "object p%d { plane 4096 }\n" % i for i in range(5))
+        "object p%d { plane 1024 }\n" % i for i in range(70))
+    # Instances of one mesh, then a distinct one that goes over: two tessellations in all.
     c["budget_mixed_count"] = BASE + "".join(
-        "object c%d { cube %d }\n" % (i, 1024 + i) for i in range(12))
+        "object s%d { icosphere 8 }\n" % i for i in range(100)) + "object c { cube 1024 }\n"
     c["budget_expression"] = obj('heightfield { height "%s" subdiv 4096 }' %
                                  "+".join("sin(x*%d)" % i for i in range(4000)))
+    # Each heightfield is within the budget; the sixth brings the sum over it.
     c["budget_expression_sum"] = BASE + "".join(
-        'object h%d { heightfield { height "%s" subdiv 2048 } }\n' %
-        (i, "+".join(["x*z"] * (40 + i))) for i in range(20))
+        'object h%d { heightfield { height "%s" subdiv 512 } }\n' %
+        (i, "+".join(["x*z"] * (350 + i))) for i in range(10))
     # The parameter expansion budget (`param b = [$a $a]` doubling 40 times) is the usability
     # change's (params.cpp); its cases join the corpus with it.
     # --- includes (helpers in files/) -----------------------------------------------------

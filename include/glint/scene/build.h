@@ -36,9 +36,10 @@ struct ParamOverride {
 inline constexpr size_t kMaxIncludeFiles = 1024;
 // Bytes of scene text over all those files together: one file's own limit.
 inline constexpr size_t kMaxTotalSourceBytes = size_t(16) << 20;
-// Heightfield expression nodes times grid vertices evaluated, over the whole scene: about 2
-// seconds of evaluation (a 40 KB expression at subdiv 4096 would be ~10^11).
-inline constexpr uint64_t kMaxExpressionWork = uint64_t(1) << 31;
+// Heightfield expression nodes times grid vertices evaluated, over the whole scene: a few
+// seconds at ~10 ns a node (an 11-node expression at subdiv 4096 is 1.8e8; a 40 KB one would
+// be ~10^11).
+inline constexpr uint64_t kMaxExpressionWork = uint64_t(1) << 29;
 
 // Largest image side accepted: keeps width * height * samples * channels far from overflow
 // and catches typos such as `size 80000 600`.

@@ -105,7 +105,7 @@ TEST(Budget, ExpressionCostIsCheckedBeforeEvaluation) {
   EXPECT_EQ(l->diags.items().at(0).message, "height expression of " + std::to_string(nodes) +
                                                 " nodes at " + std::to_string(vertices) +
                                                 " vertices is " + std::to_string(nodes * vertices) +
-                                                " evaluations; the limit is 2147483648");
+                                                " evaluations; the limit is 536870912");
   EXPECT_EQ(l->diags.items().at(0).hint,
             "use a smaller subdiv or a shorter expression, or raise the limit with "
             "--max-expression-work N");
