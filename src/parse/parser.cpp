@@ -52,6 +52,28 @@ FileLoc span(FileLoc a, FileLoc b) {
   return a;
 }
 
+// True when the first token of `text` (after a byte-order mark, whitespace and comments) is
+// the word `glint`: the test an included file passes before any of it is lexed or echoed.
+bool starts_with_version_line(std::string_view text) {
+  size_t i = text.substr(0, 3) == "\xEF\xBB\xBF" ? 3 : 0;
+  while (i < text.size()) {
+    const char c = text[i];
+    if (c == ' ' || c == '\t' || c == '\r' || c == '\n') {
+      ++i;
+    } else if (text.substr(i, 2) == "//") {
+      i = text.find('\n', i);
+    } else if (text.substr(i, 2) == "/*") {
+      i = text.find("*/", i + 2);
+      if (i != std::string_view::npos) i += 2;
+    } else {
+      break;
+    }
+  }
+  if (i >= text.size() || text.substr(i, 5) != "glint") return false;
+  const char after = i + 5 < text.size() ? text[i + 5] : ' ';
+  return after == ' ' || after == '\t' || after == '\r' || after == '\n';
+}
+
 class FileParser {
  public:
   FileParser(uint32_t file, SourceManager& sources, Diagnostics& diags, int include_depth,
@@ -533,10 +555,18 @@ class FileParser {
       }
       m_diags.error(path_tok.loc,
                     fmt::format("cannot read included file \"{}\": {}", display, error),
-                    dirs.empty() ? std::string("include paths are relative to the including file")
+                    m_sources.over_budget() ? std::string()
+                    : dirs.empty() ? std::string("include paths are relative to the including file")
                                  : fmt::format("include paths are relative to the including "
                                                "file, then to the include directories: {}",
                                                dirs));
+      return;
+    }
+    // A file that is not a scene is refused before it is lexed, so that no diagnostic quotes
+    // it (an include of /etc/shadow must not print its first lines).
+    if (!starts_with_version_line(m_sources.text(*id))) {
+      m_diags.error(path_tok.loc, fmt::format("included file \"{}\" is not a glint scene", display),
+                    fmt::format("a scene file starts with the line \"glint {}\"", kFormatVersion));
       return;
     }
     if (is_gltf(display, m_sources.text(*id))) {

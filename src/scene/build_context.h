@@ -77,12 +77,13 @@ inline constexpr uint64_t kMaxRepetitions = 10000;
 std::vector<std::string> scoped_candidates(const std::string& name, const std::string& scope);
 
 struct BuildContext {
-  BuildContext(const ast::Document& doc, const LoadOptions& options, SourceManager& source_files,
-               Diagnostics& diagnostics)
-      : sources(source_files),
+  BuildContext(const ast::Document& doc, const LoadOptions& load_options,
+               SourceManager& source_files, Diagnostics& diagnostics)
+      : options(load_options),
+        sources(source_files),
         diags(diagnostics),
         values(diagnostics),
-        params(doc, options, source_files, diagnostics) {
+        params(doc, load_options, source_files, diagnostics) {
     values.set_param_names(params.declared_names());
   }
 
@@ -100,6 +101,12 @@ struct BuildContext {
   std::shared_ptr<const geom::Mesh> cached(const std::string& key,
                                            const std::function<geom::Mesh()>& make);
 
+  // Adds the `triangles` geometry `g` will make to the frame's count, before it is made.
+  // False when the frame is over its budget: an error at `g` the first time, and after it
+  // every geometry is refused untessellated (geometry.cpp).
+  bool claim_triangles(const ast::Entry& g, uint64_t triangles);
+
+  const LoadOptions& options;
   SourceManager& sources;
   Diagnostics& diags;
   Values values;
@@ -125,6 +132,7 @@ struct BuildContext {
   // objects, lights and materials defined there (`ball[0]` .. `ball[4]`).
   std::string name_scope;
   uint64_t repetitions = 0;
+  uint64_t expression_work = 0;  // heightfield expression nodes × vertices so far
 };
 
 }  // namespace glint::scene

@@ -208,16 +208,7 @@ void build_gltf(const ast::Entry& block, BuildContext& cx) {
 
   uint64_t triangles = 0;
   for (const Object& o : imported.objects) triangles += o.mesh->triangle_count();
-  cx.frame_triangles += triangles;
-  if (cx.frame_triangles > kMaxFrameTriangles && !cx.reported_frame_budget) {
-    cx.reported_frame_budget = true;
-    cx.diags.error(block.loc,
-                   fmt::format("with this glTF file the scene has {} triangles; a frame may "
-                               "have at most {}",
-                               cx.frame_triangles, kMaxFrameTriangles),
-                   "select one node of the file, or use fewer objects");
-    return;
-  }
+  if (!cx.claim_triangles(block, triangles)) return;
 
   const size_t first = cx.scene.objects.size();
   std::vector<std::string> object_names;
