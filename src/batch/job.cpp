@@ -83,7 +83,7 @@ class Runner {
   }
 
   std::optional<Scene> load() {
-    scene::LoadOptions options;
+    scene::LoadOptions options = m_job.limits;
     options.overrides = m_job.overrides;
     options.include_dirs = m_job.include_dirs;
     Diagnostics loaded;

@@ -242,7 +242,7 @@ class SweepRunner {
   // The frame's scene from the parsed document (the SourceManager is shared: one build at a
   // time).
   std::optional<Scene> build_frame(const SweepFrame& frame, Diagnostics& out) {
-    scene::LoadOptions options;
+    scene::LoadOptions options = m_job.limits;
     options.overrides = m_job.overrides;
     options.include_dirs = m_job.include_dirs;
     for (scene::ParamOverride& o : frame_overrides(m_result.params, frame)) {

@@ -14,6 +14,7 @@ int run_check(const CheckArgs& args) {
   job.color.env_ocio = env_ocio();
   job.warnings_as_errors = args.werror;
   job.include_dirs = include_path(args.include_dirs);
+  job.limits = args.limits;
   std::vector<batch::JobStatus> statuses;
   for (const std::string& path : args.scenes) {
     job.scene_path = path;

@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "glint/scene/build.h"
+
 namespace glint::cli {
 
 inline constexpr int kExitOk = 0;
@@ -26,6 +28,7 @@ struct RenderFlags {
   std::string debug_light;
   bool werror = false;                    // warnings are errors
   std::vector<std::string> include_dirs;  // -I
+  scene::LoadOptions limits;              // --allow-outside, --max-*
   Verbosity verbosity = Verbosity::normal;
 };
 
@@ -64,6 +67,7 @@ struct CheckArgs {
   std::string ocio;
   bool werror = false;
   std::vector<std::string> include_dirs;  // -I
+  scene::LoadOptions limits;              // --allow-outside, --max-*
   Verbosity verbosity = Verbosity::normal;
 };
 

@@ -33,6 +33,7 @@ bool job_from_flags(const RenderFlags& f, batch::Job& job) {
   job.threads = f.threads;
   job.warnings_as_errors = f.werror;
   job.include_dirs = include_path(f.include_dirs);
+  job.limits = f.limits;
   return true;
 }
 

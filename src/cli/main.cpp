@@ -48,7 +48,23 @@ CLI::Option* one_per_use(CLI::Option* o) {
 }
 
 // The flags of render and batch.
+// The loader's budgets and confinement (format/SPEC.md, Limits), for every command that loads.
+void add_limit_flags(CLI::App* cmd, scene::LoadOptions& l) {
+  cmd->add_flag("--allow-outside", l.allow_outside,
+                "Let the scene's output block write outside the scene file's folder");
+  cmd->add_option("--max-includes", l.max_include_files, "Files one scene may read")
+      ->type_name("N");
+  cmd->add_option("--max-source-bytes", l.max_source_bytes, "Bytes of scene text in all")
+      ->type_name("N");
+  cmd->add_option("--max-expression-work", l.max_expression_work,
+                  "Heightfield expression nodes x vertices evaluated")
+      ->type_name("N");
+  cmd->add_option("--max-triangles", l.max_frame_triangles, "Triangles of one frame")
+      ->type_name("N");
+}
+
 void add_render_flags(CLI::App* cmd, RenderFlags& f) {
+  add_limit_flags(cmd, f.limits);
   one_per_use(cmd->add_option("--set", f.sets,
                               "Override a scene parameter: NAME=VALUE (may "
                               "repeat)"))
@@ -169,6 +185,7 @@ int main(int argc, char** argv) {
                    "built-in)")
       ->type_name("CONFIG");
   check->add_flag("--werror", c.werror, "Treat warnings as errors (exit 2)");
+  add_limit_flags(check, c.limits);
   one_per_use(check->add_option("-I,--include-dir", c.include_dirs,
                                 "Search DIR for includes after the including file's folder (may "
                                 "repeat; then $GLINT_PATH)"))

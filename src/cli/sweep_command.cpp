@@ -105,6 +105,7 @@ int run_sweep(const SweepArgs& args) {
   job.mode = args.zip ? batch::SweepMode::zip : batch::SweepMode::grid;
   if (!parse_sets(f.sets, job.overrides)) return kExitScene;
   job.include_dirs = include_path(f.include_dirs);
+  job.limits = f.limits;
   job.pattern = args.pattern;
   job.sheet = args.sheet;
   job.manifests = args.manifests;

@@ -41,6 +41,9 @@ struct Job {
   bool warnings_as_errors = false;  // --werror
   // Folders searched for includes after the including file's (-I, then $GLINT_PATH).
   std::vector<std::string> include_dirs;
+  // The loader's budgets and --allow-outside (its overrides and include_dirs come from the
+  // fields above).
+  scene::LoadOptions limits;
   // Batch: skip the render when every output exists and records this job's input hash
   // (glint:input_hash); false (--force, glint render) renders anyway.
   bool skip_up_to_date = false;

@@ -32,9 +32,10 @@ struct SweepJob {
   SweepMode mode = SweepMode::grid;
   std::vector<scene::ParamOverride> overrides;  // --set, for every frame; not a swept name
   std::vector<std::string> include_dirs;        // -I, then $GLINT_PATH
-  std::string pattern;                          // -o; empty: default_sweep_pattern
-  std::string sheet;                            // --sheet FILE; empty: none
-  std::vector<std::string> manifests;           // --manifest FILE, each .csv or .json
+  scene::LoadOptions limits;  // budgets and --allow-outside (not its overrides, include_dirs)
+  std::string pattern;        // -o; empty: default_sweep_pattern
+  std::string sheet;          // --sheet FILE; empty: none
+  std::vector<std::string> manifests;  // --manifest FILE, each .csv or .json
   ColorSettings color;
   int bit_depth = 0;    // --bit-depth; 0: the output block's, else the format's default
   int threads = 0;      // tile threads of each frame (0: all)
