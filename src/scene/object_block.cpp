@@ -77,8 +77,6 @@ void transform(const ast::Entry& e, EntryReader& r, mat4& model, BuildContext& c
   }
 }
 
-}  // namespace
-
 void build_object(const ast::Entry& block, BuildContext& cx) {
   if (block.malformed || block.values.empty()) return;
   Values& val = cx.values;
