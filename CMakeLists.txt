@@ -27,6 +27,8 @@ find_package(fmt REQUIRED)
 # (libssl-dev); the JSON report with nlohmann-json3-dev.
 find_package(OpenSSL REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+# glint serve: Debian's cpp-httplib is a compiled library (libcpp-httplib-dev).
+pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 
 add_library(glint_warnings INTERFACE)
 target_compile_options(glint_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow
@@ -69,10 +71,12 @@ glint_module(color DEPS glint_core PkgConfig::OCIO)
 glint_module(io DEPS glint_core PkgConfig::OIIO TinyGLTF::TinyGLTF)
 glint_module(batch DEPS glint_scene glint_render glint_color glint_io OpenSSL::Crypto
              nlohmann_json::nlohmann_json)
+glint_module(serve DEPS glint_batch glint_color PkgConfig::HTTPLIB nlohmann_json::nlohmann_json)
 
 add_library(glint_lib INTERFACE)
 target_link_libraries(glint_lib INTERFACE glint_core glint_parse glint_geom glint_scene
-                      glint_raster glint_shade glint_render glint_color glint_io glint_batch)
+                      glint_raster glint_shade glint_render glint_color glint_io glint_batch
+                      glint_serve)
 
 file(GLOB cli_srcs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/cli/*.cpp)
 add_executable(glint ${cli_srcs})

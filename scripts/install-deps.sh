@@ -10,12 +10,16 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   # batch: SHA-256 of a job's inputs for the up-to-date check (OpenSSL), the JSON report
   libssl-dev nlohmann-json3-dev
+  # glint serve: the HTTP server
+  libcpp-httplib-dev
   # the shard test runs a batch as 3 GNU parallel processes
   parallel
   # glref, the independent OpenGL reference renderer the conformance tests compare against
   libosmesa6-dev
   # fonts for labelled contact sheets
   fonts-dejavu-core
+  # for the browser test (glint serve in headless Chromium, driven by Selenium)
+  chromium chromium-driver python3-selenium
 )
 
 missing=()

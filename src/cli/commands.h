@@ -57,9 +57,19 @@ struct DepsArgs {
   std::vector<std::string> sets;
 };
 
+struct ServeArgs {
+  std::string scene;
+  std::string bind = "127.0.0.1";
+  int port = 8080;
+  bool open = false;
+  std::string ocio, display, view;
+  int threads = 0;
+};
+
 int run_render(const RenderArgs& args);
 int run_batch(const BatchArgs& args);
 int run_check(const CheckArgs& args);
 int run_deps(const DepsArgs& args);
+int run_serve(const ServeArgs& args);
 
 }  // namespace glint::cli

@@ -144,6 +144,18 @@ int main(int argc, char** argv) {
       deps->add_option("--set", d.sets, "Override a scene parameter: NAME=VALUE (may repeat)"))
       ->type_name("NAME=VALUE");
 
+  ServeArgs sv;
+  CLI::App* serve =
+      app.add_subcommand("serve", "Live preview of a scene in the browser, re-rendered on save");
+  serve->add_option("scene", sv.scene, "Scene file")->required();
+  serve->add_option("--port", sv.port, "TCP port (0: any free port)")->check(CLI::Range(0, 65535));
+  serve->add_option("--bind", sv.bind, "Address to listen on (default 127.0.0.1)");
+  serve->add_flag("--open", sv.open, "Open the page in the default browser");
+  serve->add_option("--ocio", sv.ocio, "OpenColorIO config file")->type_name("CONFIG");
+  serve->add_option("--display", sv.display, "OCIO display")
+      ->needs(serve->add_option("--view", sv.view, "OCIO view"));
+  serve->add_option("--threads", sv.threads, "Render threads")->check(CLI::Range(1, 1024));
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -167,6 +179,7 @@ int main(int argc, char** argv) {
       return *render ? run_render(r) : run_batch(b);
     }
     if (*deps) return run_deps(d);
+    if (*serve) return run_serve(sv);
     c.verbosity = *cq ? Verbosity::quiet : Verbosity::normal;
     return run_check(c);
   } catch (const std::bad_alloc&) {
