@@ -28,3 +28,13 @@ foreach(dir ${unit_dirs})
     endif()
   endif()
 endforeach()
+
+# glint serve in headless Chromium driven by Selenium (tests/browser/): pixel-exact against
+# glint render, the slider, a located diagnostic, and the slider-to-image latency it prints.
+# Skipped, with the reason, where chromium, chromedriver or python3-selenium is missing.
+add_test(NAME browser.ServeInChromium
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/browser/serve_browser_test.py
+                 $<TARGET_FILE:glint> ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/browser_test
+                 ${PROJECT_BINARY_DIR}/browser_test/serve.png)
+set_tests_properties(browser.ServeInChromium PROPERTIES LABELS browser SKIP_RETURN_CODE 77
+                     TIMEOUT 600)

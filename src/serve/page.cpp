@@ -11,7 +11,7 @@ constexpr const char* kPage = R"HTML(<!doctype html>
 body{font-family:sans-serif;margin:12px;background:#222;color:#ddd;display:flex;gap:16px}
 #side{min-width:300px} pre{background:#300;color:#fcc;padding:6px;white-space:pre}
 pre:empty{display:none} label{display:block;margin-top:6px;font-size:13px}
-input[type=range]{width:220px} img{max-width:100%;border:1px solid #555}
+input[type=range]{width:220px} img{max-width:100%;max-height:94vh;border:1px solid #555}
 </style></head><body>
 <div><img id="image" alt="render"><pre id="diagnostics"></pre></div>
 <div id="side">
@@ -22,6 +22,8 @@ input[type=range]{width:220px} img{max-width:100%;border:1px solid #555}
 <div id="params"></div>
 <label>as --set <input id="setargs" readonly size="34"></label>
 <button id="copy">Copy as --set</button> <a id="save" href="/image.png" download="glint.png"><button>Save as image</button></a>
+<label>pick a pixel (click the image); light <input id="light" size="10" placeholder="none"></label>
+<pre id="pick" style="background:#113;color:#cdf"></pre>
 <pre id="error"></pre>
 </div>
 <script>
@@ -96,6 +98,17 @@ $("view").addEventListener("change", () => post("/view", {display: $("display").
 $("copy").addEventListener("click", () => {
   $("setargs").select();
   if (navigator.clipboard) navigator.clipboard.writeText($("setargs").value).catch(() => {});
+});
+$("image").addEventListener("click", e => {
+  const img = $("image");
+  const x = Math.floor(e.offsetX * img.naturalWidth / img.clientWidth);
+  const y = Math.floor(e.offsetY * img.naturalHeight / img.clientHeight);
+  fetch("/pick?" + new URLSearchParams({x, y, light: $("light").value})).then(async r => {
+    if (!r.ok) { $("pick").textContent = await r.text(); return; }
+    const j = await r.json();
+    $("pick").textContent = "pixel " + j.x + " " + j.y + (j.light ? ", light " + j.light : "") + "\n" +
+      Object.entries(j.values).map(([k, v]) => k.padEnd(14) + v.toFixed(6)).join("\n");
+  });
 });
 const events = new EventSource("/events");
 events.addEventListener("frame", e => {

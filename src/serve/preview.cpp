@@ -11,6 +11,7 @@
 
 #include "glint/color/color_pipeline.h"
 #include "glint/core/diagnostic.h"
+#include "glint/io/image_reader.h"
 #include "glint/serve/server.h"
 
 namespace glint::serve {
@@ -65,6 +66,10 @@ struct Preview::Impl {
   std::vector<scene::ParamOverride> overrides;
   std::string display, view;
   MTimes watched;
+  // The debug layers of the frame `layers_serial` for the light `layers_light`.
+  uint64_t layers_serial = 0;
+  std::string layers_light;
+  FloatImage layers;
 
   batch::Job job_for(const std::vector<scene::ParamOverride>& sets) const {
     batch::Job job;
@@ -207,6 +212,50 @@ bool Preview::poll_files() {
   }
   render();
   return true;
+}
+
+std::string Preview::pick(int x, int y, const std::string& light, std::string& error) {
+  std::lock_guard lock(impl_->render_mutex);
+  Impl& m = *impl_;
+  batch::Job job;
+  uint64_t serial = 0;
+  {
+    std::lock_guard state(m.state_mutex);
+    serial = m.frame.image_serial;
+    if (serial == 0 || !m.frame.ok) {
+      error = "no image to pick from\n";
+      return {};
+    }
+    job = m.job_for(m.overrides);
+  }
+  if (serial != m.layers_serial || light != m.layers_light) {
+    const std::string exr = m.temp_dir + "/layers.exr";
+    job.outputs = {exr};
+    job.debug_layers = true;
+    job.debug_light = light;
+    const batch::JobResult result = batch::run_job(job);
+    if (result.status != batch::JobStatus::ok) {
+      error = printed_diagnostics(result);
+      return {};
+    }
+    m.layers = io::read_image(exr);
+    m.layers_serial = serial;
+    m.layers_light = light;
+  }
+  if (x < 0 || y < 0 || x >= m.layers.width || y >= m.layers.height) {
+    error = "pixel " + std::to_string(x) + " " + std::to_string(y) + " is outside the " +
+            std::to_string(m.layers.width) + "x" + std::to_string(m.layers.height) + " image\n";
+    return {};
+  }
+  nlohmann::ordered_json j;
+  j["x"] = x;
+  j["y"] = y;
+  j["light"] = light;
+  nlohmann::ordered_json values = nlohmann::ordered_json::object();
+  const float* px = m.layers.pixel(x, y);
+  for (int c = 0; c < m.layers.channels(); ++c) values[m.layers.channel_names[c]] = px[c];
+  j["values"] = values;
+  return j.dump();
 }
 
 Frame Preview::frame() const {

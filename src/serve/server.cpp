@@ -3,6 +3,7 @@
 #include <httplib.h>
 
 #include <atomic>
+#include <cstdlib>
 #include <thread>
 
 #include <nlohmann/json.hpp>
@@ -75,6 +76,15 @@ struct Server::Impl {
     });
     http.Get("/views", [this](const httplib::Request&, httplib::Response& res) {
       res.set_content(preview.views_json(), "application/json");
+    });
+    http.Get("/pick", [this](const httplib::Request& req, httplib::Response& res) {
+      std::string error;
+      const std::string json = preview.pick(std::atoi(req.get_param_value("x").c_str()),
+                                            std::atoi(req.get_param_value("y").c_str()),
+                                            req.get_param_value("light"), error);
+      res.status = error.empty() ? 200 : 400;
+      res.set_content(error.empty() ? json : error,
+                      error.empty() ? "application/json" : "text/plain; charset=utf-8");
     });
     http.Get("/set-arguments", [this](const httplib::Request&, httplib::Response& res) {
       res.set_content(preview.set_arguments(), "text/plain; charset=utf-8");

@@ -78,6 +78,13 @@ class Preview {
   // Re-renders when a watched file's mtime changed since the last render; true if it did.
   bool poll_files();
 
+  // The pixel (x, y) (from the top-left) of the current image's debug layers, as JSON
+  // {"x", "y", "light", "values": {"R": v, "ambient.R": v, ...}}: every channel of an EXR
+  // rendered with --debug-layers (and --debug-light LIGHT when not empty), in scene-linear
+  // values before the display transform. Rendered on the first pick of a frame, then kept.
+  // An error (no image, a pixel outside, an unknown light) is returned as `error` text.
+  std::string pick(int x, int y, const std::string& light, std::string& error);
+
   Frame frame() const;
   // Waits until a frame newer than `serial` exists or `timeout` passes; the latest serial.
   uint64_t wait_frame(uint64_t serial, std::chrono::milliseconds timeout) const;

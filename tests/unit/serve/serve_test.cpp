@@ -214,6 +214,30 @@ TEST_F(ServeTest, AnErrorKeepsTheLastImageAndShowsTheCliDiagnostics) {
   EXPECT_EQ(fixed.png.empty(), false);
 }
 
+TEST_F(ServeTest, PickReadsTheCliDebugLayersAtThePixel) {
+  const auto r = client_->Get("/pick?x=30&y=20&light=key");
+  ASSERT_TRUE(r);
+  ASSERT_EQ(r->status, 200) << r->body;
+  const nlohmann::json j = nlohmann::json::parse(r->body);
+  glint("render " + scene() + " -q --debug-light key -o " + dir_ + "/cli.exr");
+  const FloatImage want = io::read_image(dir_ + "/cli.exr");
+  const float* px = want.pixel(30, 20);
+  ASSERT_EQ(j["values"].size(), size_t(want.channels()));
+  for (int c = 0; c < want.channels(); ++c) {
+    EXPECT_EQ(j["values"][want.channel_names[c]].get<float>(), px[c]) << want.channel_names[c];
+  }
+  EXPECT_TRUE(j["values"].contains("diffuse.R"));
+  EXPECT_GT(j["values"]["diffuse.R"].get<float>(), 0.0f);  // the ball is at the centre
+
+  const auto outside = client_->Get("/pick?x=64&y=0");
+  EXPECT_EQ(outside->status, 400);
+  EXPECT_EQ(outside->body, "pixel 64 0 is outside the 64x48 image\n");
+  const auto unknown = client_->Get("/pick?x=1&y=1&light=kee");
+  EXPECT_EQ(unknown->status, 400);
+  EXPECT_EQ(unknown->body,
+            glint("render " + scene() + " -q --debug-light kee -o " + dir_ + "/x.exr"));
+}
+
 TEST_F(ServeTest, EventStreamSendsTheFrame) {
   std::string received;
   client_->Get("/events", [&](const char* data, size_t n) {
