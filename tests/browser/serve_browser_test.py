@@ -171,6 +171,13 @@ def main():
         check(d.find_element(By.ID, "status").text.startswith("render in "),
               "the page says how the frame was made and its time")
 
+        d.find_element(By.ID, "light").send_keys("key")
+        d.find_element(By.ID, "image").click()  # the centre: the ball
+        page.wait(lambda: d.find_element(By.ID, "pick").text != "", "the picked pixel")
+        picked = d.find_element(By.ID, "pick").text
+        check(re.match(r"pixel 3[12]\d 2[34]\d, light key\n", picked) is not None and "diffuse.R" in picked
+              and "specular.R" in picked, "the picked pixel's layers:\n" + picked)
+
         small = latencies(page, [16, 96, 48, 112, 24, 80, 40])
         if SCREENSHOT:
             d.save_screenshot(SCREENSHOT)
