@@ -9,22 +9,28 @@
 namespace glint::serve {
 
 bool host_allowed(const std::string& host_header, const std::string& bind, int port) {
-  const std::string suffix = ":" + std::to_string(port);
+  std::string suffix = ":";
+  suffix += std::to_string(port);
   if (host_header == bind + suffix) return true;
   return bind == "127.0.0.1" && host_header == "localhost" + suffix;
 }
 
 std::string sse_message(const std::string& event, const std::string& data) {
-  std::string out = "event: " + event + "\n";
+  std::string out = "event: ";
+  out += event;
+  out += '\n';
   std::istringstream lines(data);
   std::string line;
   bool any = false;
   while (std::getline(lines, line)) {
-    out += "data: " + line + "\n";
+    out += "data: ";
+    out += line;
+    out += '\n';
     any = true;
   }
   if (!any) out += "data: \n";
-  return out + "\n";
+  out += '\n';
+  return out;
 }
 
 namespace {
