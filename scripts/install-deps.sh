@@ -10,6 +10,8 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   # batch: SHA-256 of a job's inputs for the up-to-date check (OpenSSL), the JSON report
   libssl-dev nlohmann-json3-dev
+  # glint serve: the HTTP server
+  libcpp-httplib-dev
   # the shard test runs a batch as 3 GNU parallel processes
   parallel
   # glref, the independent OpenGL reference renderer the conformance tests compare against
@@ -18,6 +20,8 @@ packages=(
   fonts-dejavu-core
   # libFuzzer targets (tests/fuzz, scripts/fuzz.sh): clang 14 and its fuzzer/sanitizer runtimes
   clang-14 libclang-rt-14-dev
+  # for the browser test (glint serve in headless Chromium, driven by Selenium)
+  chromium chromium-driver python3-selenium
 )
 
 missing=()
