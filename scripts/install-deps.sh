@@ -14,6 +14,8 @@ packages=(
   libcpp-httplib-dev
   # the shard test runs a batch as 3 GNU parallel processes
   parallel
+  # the farm test starts a one-node Slurm (scripts/slurm-local.sh)
+  slurm-wlm munge
   # glref, the independent OpenGL reference renderer the conformance tests compare against
   libosmesa6-dev
   # fonts for labelled contact sheets

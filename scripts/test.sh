@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Quick start, command 2 (and what CI runs): install dependencies, check formatting, build
 # and run the whole test suite twice: a Release build, then an AddressSanitizer +
-# UndefinedBehaviorSanitizer build. The build includes glref, the OpenGL reference renderer,
-# when ../shared is present, so the conformance tests run instead of reporting "skipped".
+# UndefinedBehaviorSanitizer build (without the farm and browser tests), then each libFuzzer
+# target for about a minute. The build includes glref, the OpenGL reference renderer, when
+# ../shared is present, so the conformance tests run instead of reporting "skipped".
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
@@ -21,4 +22,7 @@ echo "== ASan + UBSan build and tests"
 cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DGLINT_SANITIZE=ON >/dev/null
 cmake --build build-asan -j"$jobs"
 ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
-  ctest --test-dir build-asan --output-on-failure -j"$jobs" -LE 'slow|conformance'
+  ctest --test-dir build-asan --output-on-failure -j"$jobs" -LE 'slow|conformance|farm|browser'
+
+echo "== libFuzzer targets, about a minute each (tests/fuzz)"
+bash scripts/fuzz.sh 60
