@@ -35,9 +35,8 @@ endforeach()
 # <target>/ (hand-written edge inputs, also seeds). With GLINT_FUZZ (a
 # separate clang-14 build dir, scripts/fuzz.sh) each target is also a libFuzzer binary, and
 # every glint library is built with the fuzzer's coverage and ASan+UBSan.
-# glTF: add `gltf` to the list once include/glint/io/gltf.h lands (tests/fuzz/gltf_fuzz.cpp,
-# seeded from the glTF models, regressions in tests/fuzz/regressions/gltf/).
-set(GLINT_FUZZ_TARGETS scene expression)
+# gltf: a .glb/.gltf through io::load_gltf and scene::import_gltf (seeds: tests/fuzz/seeds/gltf/).
+set(GLINT_FUZZ_TARGETS scene expression gltf)
 option(GLINT_FUZZ "Build the libFuzzer targets (needs CMAKE_CXX_COMPILER=clang++-14)" OFF)
 if(GLINT_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
