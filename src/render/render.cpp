@@ -48,8 +48,9 @@ bool same_camera(const Camera& a, const Camera& b) {
 // Meshes are compared by content, so a scene built again from the same text (a parameter
 // sweep) re-shades: a memcmp of the buffers is far cheaper than rasterizing.
 bool same_mesh(const geom::Mesh& a, const geom::Mesh& b) {
-  return &a == &b || (a.positions == b.positions && a.indices == b.indices &&
-                      a.normals == b.normals && a.face_normals == b.face_normals);
+  return &a == &b ||
+         (a.positions == b.positions && a.indices == b.indices && a.normals == b.normals &&
+          a.face_normals == b.face_normals && a.colors == b.colors);
 }
 
 raster::Cull to_raster(CullMode c) {

@@ -4,6 +4,8 @@
 #include <tbb/parallel_for.h>
 
 #include <array>
+#include <optional>
+#include <utility>
 
 #include "glint/core/error.h"
 #include "glint/raster/sample_pattern.h"
@@ -33,6 +35,28 @@ void shade_points(const ShadingState& s, const shade::ModelTraits& model, const 
         &m};
     model.shade(s.context, batch, {sc.r.data(), sc.g.data(), sc.b.data()});
     for (size_t i = 0; i < n; ++i) store(base + i, vec3(sc.r[i], sc.g[i], sc.b[i]));
+  }
+}
+
+// A colored object's points (a mesh with vertex colours): as GL_COLOR_MATERIAL with
+// GL_AMBIENT_AND_DIFFUSE, point i's colour `color(i)` replaces the material's ambient and
+// diffuse, so each point is shaded alone with its own copy of the material. Objects without
+// colours never come here and keep the batched path.
+template <class Point, class Color, class Store>
+void shade_colored_points(const ShadingState& s, const shade::ModelTraits& model, const Material& m,
+                          size_t count, PointScratch& sc, Point&& point, Color&& color,
+                          Store&& store) {
+  Material mc = m;
+  for (size_t i = 0; i < count; ++i) {
+    const auto [p, nn] = point(i);
+    sc.px[0] = p.x, sc.py[0] = p.y, sc.pz[0] = p.z;
+    sc.nx[0] = nn.x, sc.ny[0] = nn.y, sc.nz[0] = nn.z;
+    mc.ambient = mc.diffuse = color(i);
+    const shade::SurfaceBatch batch{
+        {sc.px.data(), sc.py.data(), sc.pz.data(), sc.nx.data(), sc.ny.data(), sc.nz.data(), 1},
+        &mc};
+    model.shade(s.context, batch, {sc.r.data(), sc.g.data(), sc.b.data()});
+    store(i, vec3(sc.r[0], sc.g[0], sc.b[0]));
   }
 }
 
@@ -143,6 +167,19 @@ void prepare_shading(const Scene& scene, const RenderOptions& options, const Vis
           FrameVector<vec3>& front_out = vertex ? state.vertex_front : state.face_front;
           FrameVector<vec3>& back_out = vertex ? state.vertex_back : state.face_back;
           PointScratch sc;
+          if (r.colored) {
+            // at the vertex; face-lit: the provoking vertex's colour, as GL_FLAT.
+            auto color = [&](size_t i) {
+              const size_t k = b0 + i;
+              return frame.vertex_color[vertex ? k : frame.indices[3 * k + 2]];
+            };
+            shade_colored_points(state, *s.model, s.front, n, sc, point(false), color,
+                                 [&](size_t i, vec3 c) { front_out[b0 + i] = c; });
+            if (state.two_sided)
+              shade_colored_points(state, *s.model, s.back, n, sc, point(true), color,
+                                   [&](size_t i, vec3 c) { back_out[b0 + i] = c; });
+            return;
+          }
           shade_points(state, *s.model, s.front, n, sc, point(false),
                        [&](size_t i, vec3 c) { front_out[b0 + i] = c; });
           if (state.two_sided)
@@ -232,6 +269,9 @@ RegionCounts shade_region(const ShadingState& state, const VisibleFrame& frame, 
     const Material& material = back ? o.back : o.front;
     const shade::Fetch fetch = model.fetch;
     const bool points = fetch == shade::Fetch::computed || extra > 0;
+    // Vertex colours interpolated (perspective-correct) to the points that a per-sample
+    // model or the debug layers light.
+    const bool colored = points && frame.ranges[object].colored;
     const FrameVector<vec3>& vertex_colours = back ? state.vertex_back : state.vertex_front;
     const FrameVector<vec3>& face_colours = back ? state.face_back : state.face_front;
     for (size_t k = 0; k < n; ++k) {
@@ -244,6 +284,11 @@ RegionCounts shade_region(const ShadingState& state, const VisibleFrame& frame, 
         const SurfacePoint s = surface_point(frame, fetch, t, idx, b, back);
         pts.px[k] = s.p.x, pts.py[k] = s.p.y, pts.pz[k] = s.p.z;
         pts.nx[k] = s.n.x, pts.ny[k] = s.n.y, pts.nz[k] = s.n.z;
+        if (colored) {
+          pts.color[k] = fetch == shade::Fetch::computed || fetch == shade::Fetch::interpolated
+                             ? interpolate(frame.vertex_color, idx, b)
+                             : frame.vertex_color[idx[2]];
+        }
       }
       if (fetch == shade::Fetch::computed) continue;  // the model runs over the batch below
       const vec3 c = fetch == shade::Fetch::face        ? face_colours[t]
@@ -252,7 +297,20 @@ RegionCounts shade_region(const ShadingState& state, const VisibleFrame& frame, 
       float* out = &colour[(i + k) * stride];
       out[0] = c.r, out[1] = c.g, out[2] = c.b;
     }
-    if (fetch == shade::Fetch::computed) {
+    if (fetch == shade::Fetch::computed && colored) {
+      PointScratch& one = scratch.colored_point;
+      shade_colored_points(
+          state, model, material, n, one,
+          [&](size_t k) {
+            return std::pair<vec3, vec3>(vec3(pts.px[k], pts.py[k], pts.pz[k]),
+                                         vec3(pts.nx[k], pts.ny[k], pts.nz[k]));
+          },
+          [&](size_t k) { return pts.color[k]; },
+          [&](size_t k, vec3 c) {
+            float* out = &colour[(i + k) * stride];
+            out[0] = c.r, out[1] = c.g, out[2] = c.b;
+          });
+    } else if (fetch == shade::Fetch::computed) {
       const shade::SurfaceBatch batch{{pts.px.data(), pts.py.data(), pts.pz.data(), pts.nx.data(),
                                        pts.ny.data(), pts.nz.data(), n},
                                       &material};
@@ -263,10 +321,14 @@ RegionCounts shade_region(const ShadingState& state, const VisibleFrame& frame, 
       }
     }
     // Debug layers: the unclamped terms at each point, with the normal the model lights with.
+    std::optional<Material> colored_material;
+    if (extra > 0 && colored) colored_material = material;
     for (size_t k = 0; extra > 0 && k < n; ++k) {
       const vec3 p(pts.px[k], pts.py[k], pts.pz[k]), nn(pts.nx[k], pts.ny[k], pts.nz[k]);
+      if (colored) colored_material->ambient = colored_material->diffuse = pts.color[k];
       const shade::LightTerms t =
-          shade::light_terms(state.inputs, material, p, nn, model.specular, state.debug_light);
+          shade::light_terms(state.inputs, colored ? *colored_material : material, p, nn,
+                             model.specular, state.debug_light);
       const vec3 terms[4] = {t.ambient, t.diffuse, t.specular, t.emission};
       float* d = &colour[(i + k) * stride] + 3;
       for (const vec3& v : terms) {

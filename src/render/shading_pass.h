@@ -65,6 +65,7 @@ inline constexpr size_t kShadeBatch = 256;
 // One batch of surface points as structure of arrays (eye space) and the model's colours.
 struct PointScratch {
   std::array<float, kShadeBatch> px, py, pz, nx, ny, nz, r, g, b;
+  std::array<vec3, kShadeBatch> color;  // vertex colours at the points (colored objects only)
 };
 
 // Per-thread buffers reused from tile to tile, so the shading pass does not allocate.
@@ -73,6 +74,7 @@ struct TileScratch {
   std::vector<uint8_t> empty;  // per tile pixel: samples that see the background
   std::vector<float> colour;   // per request: RGB (+ debug channels)
   PointScratch points;
+  PointScratch colored_point;  // one point at a time for objects with vertex colours
 };
 
 struct RegionCounts {

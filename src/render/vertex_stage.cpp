@@ -3,7 +3,9 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
+#include <algorithm>
 #include <limits>
+#include <string>
 
 #include "glint/core/error.h"
 #include "glint/render/camera.h"
@@ -51,6 +53,7 @@ void run_vertex_stage(const Scene& scene, VisibleFrame& frame) {
   frame.projection = projection_matrix(scene.camera, scene.image.width, scene.image.height);
 
   size_t vertices = 0, triangles = 0;
+  bool any_colored = false;
   frame.ranges.clear();
   for (const Object& o : scene.objects) {
     ObjectRange r;
@@ -58,6 +61,12 @@ void run_vertex_stage(const Scene& scene, VisibleFrame& frame) {
     r.vertex_count = uint32_t(o.mesh->vertex_count());
     r.first_triangle = uint32_t(triangles);
     r.triangle_count = uint32_t(o.mesh->triangle_count());
+    r.colored = !o.mesh->colors.empty();
+    if (r.colored && o.mesh->colors.size() != o.mesh->vertex_count())
+      throw Error("object \"" + o.name + "\": its mesh has " +
+                  std::to_string(o.mesh->colors.size()) + " vertex colours for " +
+                  std::to_string(o.mesh->vertex_count()) + " vertices");
+    any_colored |= r.colored;
     vertices += o.mesh->vertex_count();
     triangles += o.mesh->triangle_count();
     // Triangle ids share 32 bits with the facing flag; vertex ids must fit 32 bits.
@@ -68,6 +77,7 @@ void run_vertex_stage(const Scene& scene, VisibleFrame& frame) {
   frame.clip.resize(vertices);
   frame.eye_position.resize(vertices);
   frame.eye_normal.resize(vertices);
+  frame.vertex_color.resize(any_colored ? vertices : 0);
   frame.indices.resize(triangles * 3);
   frame.triangle_object.resize(triangles);
 
@@ -95,6 +105,9 @@ void run_vertex_stage(const Scene& scene, VisibleFrame& frame) {
                               apply_policy(normal_matrix * mesh.normals[v], o.normals, rescale);
                         }
                       });
+    if (r.colored)
+      std::copy(mesh.colors.begin(), mesh.colors.end(),
+                frame.vertex_color.begin() + r.first_vertex);
     tbb::parallel_for(tbb::blocked_range<size_t>(0, mesh.triangle_count(), kVertexGrain),
                       [&](const tbb::blocked_range<size_t>& br) {
                         for (size_t t = br.begin(); t < br.end(); ++t) {

@@ -23,6 +23,7 @@ struct ObjectRange {
   mat3 normal_matrix{1.0f};  // inverse transpose of the model-view
   float rescale = 1.0f;      // GL_RESCALE_NORMAL factor
   NormalsPolicy normals = NormalsPolicy::normalize;
+  bool colored = false;  // the mesh has vertex colours: VisibleFrame::vertex_color holds them
 };
 
 // What must be equal between two scenes for visibility to be reusable.
@@ -45,9 +46,11 @@ class VisibleFrame {
   mat4 projection{1.0f};
   std::vector<ObjectRange> ranges;  // one per scene object
   // Frame-sized arrays, written in full by the vertex stage (huge pages, no zero fill).
-  FrameVector<vec4> clip;                 // per vertex
-  FrameVector<vec3> eye_position;         // per vertex
-  FrameVector<vec3> eye_normal;           // per vertex, after the normals policy
+  FrameVector<vec4> clip;          // per vertex
+  FrameVector<vec3> eye_position;  // per vertex
+  FrameVector<vec3> eye_normal;    // per vertex, after the normals policy
+  // Per vertex, written only in the ranges of colored objects; empty when no object is.
+  FrameVector<vec3> vertex_color;
   FrameVector<uint32_t> indices;          // frame-wide vertex indices, 3 per triangle
   FrameVector<uint32_t> triangle_object;  // per triangle: index into ranges / scene objects
   raster::VisibilityBuffer visibility;

@@ -36,6 +36,8 @@ float degrees(float rad) {
 geom::Mesh make_mesh(const io::GltfGeometry& g, const std::optional<float>& smooth_crease) {
   geom::Mesh mesh;
   mesh.positions = g.positions;
+  mesh.colors.reserve(g.colors.size());
+  for (const vec4& c : g.colors) mesh.colors.push_back(vec3(c));  // alpha ignored
   mesh.indices = g.indices;
   if (g.normals.empty()) {
     if (smooth_crease) {
@@ -173,7 +175,6 @@ GltfImport import_gltf(const io::GltfModel& model, const GltfImportOptions& opti
 
   std::vector<std::shared_ptr<const geom::Mesh>> meshes(model.geometries.size());
   std::vector<std::shared_ptr<const geom::Mesh>> mirrors(model.geometries.size());
-  bool colors_dropped = false;
   for (const io::GltfInstance& inst : model.instances) {
     const io::GltfGeometry& g = model.geometries[inst.geometry];
     if (!meshes[inst.geometry]) {
@@ -181,7 +182,6 @@ GltfImport import_gltf(const io::GltfModel& model, const GltfImportOptions& opti
           std::make_shared<const geom::Mesh>(make_mesh(g, options.smooth_crease_deg));
       ++out.mesh_count;
     }
-    colors_dropped = colors_dropped || !g.colors.empty();
     Object o;
     o.name = options.name_prefix.empty() ? inst.name : options.name_prefix + "/" + inst.name;
     o.model = options.placement * inst.world;
@@ -205,10 +205,6 @@ GltfImport import_gltf(const io::GltfModel& model, const GltfImportOptions& opti
     out.objects.push_back(std::move(o));
     out.object_material.push_back(inst.material);
   }
-  if (colors_dropped)
-    diags.warning(loc, fmt::format("{}: COLOR_0 vertex colours are not rendered yet; the "
-                                   "materials' colours are used",
-                                   model.path));
 
   for (const io::GltfLight& l : model.lights) {
     out.lights.push_back(gltf_light(l, options.placement, options.light_intensity_scale, loc));

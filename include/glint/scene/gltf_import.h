@@ -92,7 +92,8 @@ Light gltf_light(const io::GltfLight& l, const mat4& placement, float intensity_
 // model × diag(-1, 1, 1), so that front faces face outward and the mesh's face normals
 // still follow its winding. NORMAL is normalised; missing normals as in the options.
 // doubleSided: cull none and the same material on the back; otherwise back faces are culled
-// (glTF 2.0 §3.9.6). Warns once per file that COLOR_0 is not rendered yet.
+// (glTF 2.0 §3.9.6). COLOR_0 becomes the mesh's vertex colours (RGB; alpha ignored), which
+// replace the material's ambient and diffuse at each vertex (geom::Mesh::colors).
 GltfImport import_gltf(const io::GltfModel& model, const GltfImportOptions& options, FileLoc loc,
                        Diagnostics& diags);
 
