@@ -375,5 +375,34 @@ TEST(GltfScene, OwnLightsScaledToTheBounds) {
             "--set x: \"" + kData + "Box/Box.glb\" is a glTF file, which has no parameters");
 }
 
+TEST(GltfScene, Color0BecomesVertexColoursThatReplaceTheMaterial) {
+  // tests/data/gltf/VertexColors: one triangle, COLOR_0 red, green, blue, a white material.
+  SourceManager sm;
+  Diagnostics d;
+  auto s = load_scene(kData + "VertexColors/triangle_colors.gltf", {}, sm, d);
+  ASSERT_TRUE(s) << format_diagnostics(d, sm);
+  EXPECT_TRUE(d.items().empty()) << format_diagnostics(d, sm);  // no "not rendered" warning
+  ASSERT_EQ(s->objects.size(), 1u);
+  const Object& o = s->objects[0];
+  EXPECT_EQ(o.mesh->colors, (std::vector<vec3>{vec3(1, 0, 0), vec3(0, 1, 0), vec3(0, 0, 1)}));
+  // The white material alone would give r = g = b everywhere; with the colours, a point lit
+  // by any lights has colour × (the same light factor) in every channel, so near each vertex
+  // its own channel dominates and the other two stay small.
+  const render::RenderResult r = render::render(*s, {});
+  int red = 0, green = 0, blue = 0;
+  for (int y = 0; y < r.image.height; ++y)
+    for (int x = 0; x < r.image.width; ++x) {
+      const float* p = r.image.pixel(x, y);
+      const float sum = p[0] + p[1] + p[2];
+      if (sum <= 0.05f) continue;
+      red += p[0] > 0.8f * sum ? 1 : 0;
+      green += p[1] > 0.8f * sum ? 1 : 0;
+      blue += p[2] > 0.8f * sum ? 1 : 0;
+    }
+  EXPECT_GT(red, 0);
+  EXPECT_GT(green, 0);
+  EXPECT_GT(blue, 0);
+}
+
 }  // namespace
 }  // namespace glint::scene
