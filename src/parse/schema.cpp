@@ -131,7 +131,8 @@ constexpr BlockSchema kObject{"object", kObjectKeys};
 // `lines` (NPR) joins material, shading and cull here and in kGltfKeys when it exists.
 constexpr std::array kGltfOverrideKeys{
     KeySpec{"material", 1, instead, &kMaterial, "material NAME | material { ... }"},
-    KeySpec{"shading", 1, none, nullptr, "shading flat|flat_provoking|gouraud|phong|blinn_phong"},
+    KeySpec{"shading", 1, none, nullptr,
+            "shading flat|flat_provoking|gouraud|phong|blinn_phong|gooch|cel"},
     KeySpec{"cull", 1, none, nullptr, "cull none|back|front"},
 };
 constexpr BlockSchema kGltfOverride{"override", kGltfOverrideKeys};
@@ -144,7 +145,8 @@ constexpr std::array kGltfKeys{
     KeySpec{"scale", 1, none, nullptr, "scale S | [SX SY SZ]", true},
     KeySpec{"matrix", 1, none, nullptr, "matrix [16 numbers, column-major]", true},
     KeySpec{"material", 1, instead, &kMaterial, "material NAME | material { ... }"},
-    KeySpec{"shading", 1, none, nullptr, "shading flat|flat_provoking|gouraud|phong|blinn_phong"},
+    KeySpec{"shading", 1, none, nullptr,
+            "shading flat|flat_provoking|gouraud|phong|blinn_phong|gooch|cel"},
     KeySpec{"cull", 1, none, nullptr, "cull none|back|front"},
     KeySpec{"crease", 1, none, nullptr, "crease ANGLE"},
     KeySpec{"lights", 1, none, nullptr, "lights on|off"},
