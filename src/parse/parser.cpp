@@ -562,17 +562,17 @@ class FileParser {
                                                dirs));
       return;
     }
+    if (is_gltf(display, m_sources.text(*id))) {
+      // Lexing a model would give one error per binary byte (hundreds) and say nothing useful.
+      m_diags.error(path_tok.loc, fmt::format("\"{}\" is a glTF file, not a glint scene", display),
+                    fmt::format("place it with `gltf NAME \"{}\" {{ }}`", path_tok.text));
+      return;
+    }
     // A file that is not a scene is refused before it is lexed, so that no diagnostic quotes
     // it (an include of /etc/shadow must not print its first lines).
     if (!starts_with_version_line(m_sources.text(*id))) {
       m_diags.error(path_tok.loc, fmt::format("included file \"{}\" is not a glint scene", display),
                     fmt::format("a scene file starts with the line \"glint {}\"", kFormatVersion));
-      return;
-    }
-    if (is_gltf(display, m_sources.text(*id))) {
-      // Lexing a model would give one error per binary byte (hundreds) and say nothing useful.
-      m_diags.error(path_tok.loc, fmt::format("\"{}\" is a glTF file, not a glint scene", display),
-                    fmt::format("place it with `gltf NAME \"{}\" {{ }}`", path_tok.text));
       return;
     }
     FileParser sub(*id, m_sources, m_diags, m_include_depth + 1, 0, m_options);

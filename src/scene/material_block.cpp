@@ -229,7 +229,7 @@ void resolve_materials(BuildContext& cx) {
     Object& o = cx.scene.objects[p.object];
     o.front = it->second.front;
     o.back = it->second.back;
-    used[p.name].push_back(o.shading);
+    used[it->first].push_back(o.shading);  // the scoped name: `tile` may mean `tile[1]`
   }
   for (const auto& [name, shadings] : used) {
     report_model_keys(cx.materials.at(name), shadings,

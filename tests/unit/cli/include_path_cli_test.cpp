@@ -55,7 +55,8 @@ class IncludePath : public ::testing::Test {
 TEST_F(IncludePath, WithoutASearchPathTheIncludeIsMissing) {
   const Outcome r = check(dir, "", "scene/s.glint");
   EXPECT_EQ(r.code, 2);
-  EXPECT_NE(r.err.find("cannot read included file \"lib.glint\""), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("cannot read included file \"scene/lib.glint\""), std::string::npos)
+      << r.err;
 }
 
 TEST_F(IncludePath, DashIFindsTheInclude) {
