@@ -43,7 +43,9 @@ Outcome check(const fs::path& dir, const std::string& env, const std::string& ar
 class IncludePath : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir = fs::path(GLINT_BINARY_DIR) / "include_path_cli_test";
+    // One folder per test: ctest runs the tests of this file in parallel processes.
+    dir = fs::path(GLINT_BINARY_DIR) / "include_path_cli_test" /
+          ::testing::UnitTest::GetInstance()->current_test_info()->name();
     fs::remove_all(dir);
     write(dir / "scene" / "s.glint", "glint 1\ninclude \"lib.glint\"\n");
     write(dir / "first" / "lib.glint", "glint 1\nmaterial shared { diffuse [1 0 0] }\n");
