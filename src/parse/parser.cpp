@@ -557,9 +557,9 @@ class FileParser {
                     fmt::format("cannot read included file \"{}\": {}", display, error),
                     m_sources.over_budget() ? std::string()
                     : dirs.empty() ? std::string("include paths are relative to the including file")
-                                 : fmt::format("include paths are relative to the including "
-                                               "file, then to the include directories: {}",
-                                               dirs));
+                                   : fmt::format("include paths are relative to the including "
+                                                 "file, then to the include directories: {}",
+                                                 dirs));
       return;
     }
     if (is_gltf(display, m_sources.text(*id))) {
