@@ -26,30 +26,10 @@ double ms_between(Clock::time_point a, Clock::time_point b) {
   return std::chrono::duration<double, std::milli>(b - a).count();
 }
 
-std::string params_text(const Scene& s) {
-  std::string out;
-  for (const auto& [name, value] : s.params) {
-    if (!out.empty()) out += ", ";
-    out += fmt::format("{}={}", name, value);
-  }
-  return out;
-}
-
 size_t warning_count(const Diagnostics& d) {
   size_t n = 0;
   for (const Diagnostic& item : d.items()) n += item.severity == Severity::warning;
   return n;
-}
-
-SceneSummary summarize(const Scene& s) {
-  SceneSummary sum;
-  sum.width = s.image.width;
-  sum.height = s.image.height;
-  sum.samples = s.image.samples;
-  sum.objects = s.objects.size();
-  sum.lights = s.lights.size();
-  for (const Object& o : s.objects) sum.triangles += o.mesh->triangle_count();
-  return sum;
 }
 
 // The job's steps; each failure is a diagnostic and a status, nothing is thrown from here
@@ -303,6 +283,26 @@ Diagnostics warnings_as_errors(const Diagnostics& diags) {
     }
   }
   return out;
+}
+
+std::string params_text(const Scene& s) {
+  std::string out;
+  for (const auto& [name, value] : s.params) {
+    if (!out.empty()) out += ", ";
+    out += fmt::format("{}={}", name, value);
+  }
+  return out;
+}
+
+SceneSummary summarize(const Scene& s) {
+  SceneSummary sum;
+  sum.width = s.image.width;
+  sum.height = s.image.height;
+  sum.samples = s.image.samples;
+  sum.objects = s.objects.size();
+  sum.lights = s.lights.size();
+  for (const Object& o : s.objects) sum.triangles += o.mesh->triangle_count();
+  return sum;
 }
 
 JobResult run_job(const Job& job) {

@@ -38,26 +38,6 @@ double ms_since(Clock::time_point t) {
   return std::chrono::duration<double, std::milli>(Clock::now() - t).count();
 }
 
-std::string params_text(const Scene& s) {
-  std::string out;
-  for (const auto& [name, value] : s.params) {
-    if (!out.empty()) out += ", ";
-    out += fmt::format("{}={}", name, value);
-  }
-  return out;
-}
-
-SceneSummary summarize(const Scene& s) {
-  SceneSummary sum;
-  sum.width = s.image.width;
-  sum.height = s.image.height;
-  sum.samples = s.image.samples;
-  sum.objects = s.objects.size();
-  sum.lights = s.lights.size();
-  for (const Object& o : s.objects) sum.triangles += o.mesh->triangle_count();
-  return sum;
-}
-
 bool same_transform(const color::OutputTransform& a, const color::OutputTransform& b) {
   return a.colorspace == b.colorspace && a.display == b.display && a.view == b.view;
 }

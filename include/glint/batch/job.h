@@ -91,6 +91,11 @@ struct JobResult {
 
 JobResult run_job(const Job& job);
 
+// The scene's size and work counts, for results and reports.
+SceneSummary summarize(const Scene& s);
+// The resolved parameters as "a=1, b=[1 0 0]", for image metadata.
+std::string params_text(const Scene& s);
+
 // `diags` with every warning turned into an error (message suffixed " [--werror]"), for
 // warnings_as_errors; other items unchanged and in order.
 Diagnostics warnings_as_errors(const Diagnostics& diags);
