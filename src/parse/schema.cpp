@@ -128,7 +128,7 @@ constexpr std::array kObjectKeys{
 };
 constexpr BlockSchema kObject{"object", kObjectKeys};
 
-// `lines` (NPR) joins material, shading and cull here and in kGltfKeys when it exists.
+// `lines` is not one of these yet: a glTF object takes the top-level `lines` default only.
 constexpr std::array kGltfOverrideKeys{
     KeySpec{"material", 1, instead, &kMaterial, "material NAME | material { ... }"},
     KeySpec{"shading", 1, none, nullptr,
