@@ -12,6 +12,7 @@ endif()
 option(GLINT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(GLINT_BUILD_TESTS "Build the test suite" ON)
 option(GLINT_BUILD_BENCH "Build the benchmarks" ON)
+option(GLINT_FUZZ "Build the libFuzzer targets (needs CMAKE_CXX_COMPILER=clang++-14)" OFF)
 
 # Dependencies: Debian 12 packages (scripts/install-deps.sh). OIIO and OCIO through
 # pkg-config: their CMake configs are broken on Debian (see ../shared/reference/build.md).
@@ -85,7 +86,8 @@ target_include_directories(glint_oiio PRIVATE ${PROJECT_SOURCE_DIR}/include
 target_link_libraries(glint_oiio PRIVATE glint_warnings glm::glm PkgConfig::OIIO)
 set_target_properties(glint_oiio PROPERTIES CXX_VISIBILITY_PRESET hidden
                       VISIBILITY_INLINES_HIDDEN ON LIBRARY_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}")
-if(NOT GLINT_SANITIZE)
+# A sanitized module leaves the sanitizer runtime's symbols to the executable that loads it.
+if(NOT GLINT_SANITIZE AND NOT GLINT_FUZZ)
   target_link_options(glint_oiio PRIVATE -Wl,--no-undefined)  # no glint symbol left to find
 endif()
 target_compile_definitions(glint_io PRIVATE

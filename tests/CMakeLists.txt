@@ -37,7 +37,6 @@ endforeach()
 # every glint library is built with the fuzzer's coverage and ASan+UBSan.
 # gltf: a .glb/.gltf through io::load_gltf and scene::import_gltf (seeds: tests/fuzz/seeds/gltf/).
 set(GLINT_FUZZ_TARGETS scene expression gltf)
-option(GLINT_FUZZ "Build the libFuzzer targets (needs CMAKE_CXX_COMPILER=clang++-14)" OFF)
 if(GLINT_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
     message(FATAL_ERROR "GLINT_FUZZ needs clang (configure with CMAKE_CXX_COMPILER=clang++-14)")
