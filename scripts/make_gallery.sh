@@ -1,11 +1,15 @@
 #!/usr/bin/env bash
 # Regenerates the examples gallery: renders every scene of examples/ with `glint batch` into
-# OUT (default out/), assembles the debug-layers strip (scripts/debug_strip.sh), writes a
-# 320-pixel-wide thumbnail of each image to examples/gallery/ (oiiotool --resize) and
+# OUT (default out/), assembles the debug-layers strip (scripts/debug_strip.sh), renders the
+# sweep examples' frames and contact sheets (examples/sweeps.sh, into OUT/sweeps/), writes a
+# 320-pixel-wide thumbnail of each image to examples/gallery/ (oiiotool --resize; a sweep
+# example is shown by its contact sheet, the debug-layers example by its strip) and
 # examples/README.md, whose text for each example is the scene file's opening comment.
-# With --update-references it also copies the full-size renders to tests/scenes/examples/,
-# the golden images that tests/unit/examples/examples_test.cpp compares with (do that only
-# for a change you can explain; see tests/scenes/examples/README.md).
+# With --update-references it also copies the full-size renders to tests/scenes/examples/
+# and the sweeps' frames and sheets to tests/scenes/examples/sweeps/, the golden images that
+# tests/unit/examples/examples_test.cpp compares with (do that only for a change you can
+# explain, and commit only the references of the examples you changed; see
+# tests/scenes/examples/README.md).
 # Usage: scripts/make_gallery.sh [--update-references] [GLINT] [OUT]
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -21,16 +25,22 @@ out=${2:-out}
 # added at the end, in name order.
 order=(
   light_ambient light_point_attenuation light_directional spot_cutoff spot_exponent
-  lambert shininess tessellation sphere_normals gouraud_highlight mach_bands
-  two_sided_off two_sided_on normals_scale local_viewer_off local_viewer_on debug_layers
+  spot_exponent_sweep lambert shininess shininess_sweep tessellation sphere_normals
+  gouraud_highlight mach_bands two_sided_off two_sided_on normals_scale local_viewer_off
+  local_viewer_on debug_layers
+  npr_silhouettes npr_creases npr_gooch npr_gooch_lines npr_cel npr_vs_phong
   shading_models lights spot_ball gltf_truck
 )
-# Thumbnail width in pixels; the debug strip is seven panels wide and gets more.
+# Thumbnail width in pixels; the debug strip is seven panels wide and the contact sheets
+# three frames wide, and they get more.
 thumb_width=320
 strip_width=960
+sheet_width=480
 
 "$glint" batch examples -o "$out" -j 2 --quiet
 bash scripts/debug_strip.sh "$glint" "$out" >/dev/null
+rm -rf "$out/sweeps"
+bash examples/sweeps.sh "$glint" "$out"
 
 names=("${order[@]}")
 for scene in examples/*.glint; do
@@ -52,6 +62,10 @@ readme=examples/README.md
   echo "\`include/\` are only included), and the test suite renders each one and compares it with"
   echo "its reference in \`tests/scenes/examples/\`. This page is written by"
   echo "\`scripts/make_gallery.sh\` from the scenes' opening comments: edit those, not this file."
+  echo
+  echo "The two \`_sweep\` scenes are shown by their labelled contact sheets: \`examples/sweeps.sh\`"
+  echo "(which \`scripts/build.sh\` runs too) renders each with \`glint sweep\`, one frame per value,"
+  echo "into \`out/sweeps/\`."
   for name in "${names[@]}"; do
     scene=examples/$name.glint
     [[ -f $scene ]] || { echo "make_gallery: no $scene" >&2; exit 1; }
@@ -60,6 +74,9 @@ readme=examples/README.md
     if [[ $name == debug_layers ]]; then
       image=$out/debug_layers_strip.png
       width=$strip_width
+    elif [[ $name == *_sweep ]]; then
+      image=$out/sweeps/${name}_sheet.png
+      width=$sheet_width
     fi
     oiiotool "$image" --resize "${width}x0" -o "examples/gallery/$name.png"
     if ((update_refs)); then
@@ -75,4 +92,9 @@ readme=examples/README.md
     awk 'NR == 1 { next } /^\/\// { sub(/^\/\/ ?/, ""); print; next } { exit }' "$scene"
   done
 } >"$readme"
+if ((update_refs)); then
+  rm -rf tests/scenes/examples/sweeps
+  mkdir -p tests/scenes/examples/sweeps
+  cp "$out"/sweeps/*.png tests/scenes/examples/sweeps/
+fi
 echo "wrote $readme and examples/gallery/ (${#names[@]} images)"
