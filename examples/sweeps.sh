@@ -3,7 +3,8 @@
 # with `glint sweep` and a labelled contact sheet of each into OUT/sweeps/:
 # NAME_VALUE.png per frame and NAME_sheet.png. scripts/build.sh and scripts/make_gallery.sh
 # run it, and the examples golden test compares its output with tests/scenes/examples/sweeps/.
-# Usage: examples/sweeps.sh [GLINT] [OUT]
+# Usage: examples/sweeps.sh [GLINT] [OUT] (relative paths are from the repository root;
+# defaults build/glint and out).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 glint=${1:-build/glint}
