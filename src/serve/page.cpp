@@ -16,6 +16,7 @@ input[type=range]{width:220px} img{max-width:100%;max-height:94vh;border:1px sol
 <div><img id="image" alt="render"><pre id="diagnostics"></pre></div>
 <div id="side">
 <div id="status">waiting for the first render</div>
+<div id="times" style="font-size:12px;color:#999"></div>
 <div>image <span id="frame">0</span></div>
 <label>display <select id="display"></select></label>
 <label>view <select id="view"></select></label>
@@ -45,6 +46,7 @@ function flush() {
   post("/set", {name, value}).finally(() => { busy = false; flush(); });
 }
 function setParam(name, value) { pending[name] = value; flush(); }
+function ms(v) { return v < 10 ? v.toFixed(1) : v.toFixed(0); }
 function hex(v) { return Math.round(Math.min(1, Math.max(0, v)) * 255).toString(16).padStart(2, "0"); }
 function control(p) {
   const label = document.createElement("label");
@@ -54,7 +56,13 @@ function control(p) {
   const shown = document.createElement("span");
   shown.id = p.name + "-value";
   shown.textContent = p.value;
-  if (p.kind == "number") {
+  if (p.kind == "choice") {
+    input = document.createElement("select");
+    input.id = p.name;
+    p.choices.forEach(c => { const o = document.createElement("option"); o.textContent = c; o.selected = c == p.value; input.appendChild(o); });
+    shown.textContent = "";
+    input.addEventListener("change", () => setParam(p.name, input.value));
+  } else if (p.kind == "number") {
     input.type = "range"; input.min = p.min; input.max = p.max; input.step = p.step;
     input.value = p.value;
     input.addEventListener("input", () => { shown.textContent = input.value; setParam(p.name, input.value); });
@@ -107,6 +115,7 @@ $("image").addEventListener("click", e => {
     if (!r.ok) { $("pick").textContent = await r.text(); return; }
     const j = await r.json();
     $("pick").textContent = "pixel " + j.x + " " + j.y + (j.light ? ", light " + j.light : "") + "\n" +
+      (j.object === null ? "background (no object)" : "object " + j.object + ", material " + j.material + " (" + j.face + " face)") + "\n" +
       Object.entries(j.values).map(([k, v]) => k.padEnd(14) + v.toFixed(6)).join("\n");
   });
 });
@@ -114,7 +123,11 @@ const events = new EventSource("/events");
 events.addEventListener("frame", e => {
   const f = JSON.parse(e.data);
   $("diagnostics").textContent = f.diagnostics;
-  $("status").textContent = (f.ok ? f.mode : "error, showing the last good image") + " in " + f.milliseconds.toFixed(1) + " ms";
+  $("status").textContent = f.ok
+    ? (f.mode == "reshade" ? "re-shaded" : "rendered") + " in " + ms(f.milliseconds) + " ms (" + f.why + ")"
+    : "error, showing the last good image (" + ms(f.milliseconds) + " ms)";
+  $("times").textContent = "load " + ms(f.times.load) + " \u00b7 shade " + ms(f.times.shade) +
+    " \u00b7 colour " + ms(f.times.colour) + " \u00b7 PNG " + ms(f.times.write) + " ms (server side)";
   if (f.image_serial > 0) {
     $("image").src = "/image.png?v=" + f.image_serial;
     $("frame").textContent = f.image_serial;

@@ -1,4 +1,5 @@
 // The pure pieces of the protocol: the Host check, SSE framing and the parameter list.
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -60,13 +61,19 @@ void add_range(nlohmann::ordered_json& p, double v) {
 
 }  // namespace
 
-std::string params_json(const std::map<std::string, std::string>& params) {
+std::string params_json(const std::map<std::string, std::string>& params,
+                        const std::map<std::string, std::vector<std::string>>& choices) {
   nlohmann::ordered_json list = nlohmann::ordered_json::array();
   for (const auto& [name, value] : params) {
     nlohmann::ordered_json p;
     p["name"] = name;
     p["value"] = value;
-    if (const std::optional<double> v = number_of(value)) {
+    const auto words = choices.find(name);
+    if (words != choices.end() &&
+        std::find(words->second.begin(), words->second.end(), value) != words->second.end()) {
+      p["kind"] = "choice";
+      p["choices"] = words->second;
+    } else if (const std::optional<double> v = number_of(value)) {
       p["kind"] = "number";
       add_range(p, *v);
     } else if (!value.empty() && value.front() == '[') {

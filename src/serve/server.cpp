@@ -24,7 +24,12 @@ std::string frame_json(const Frame& f) {
   j["image_serial"] = f.image_serial;
   j["ok"] = f.ok;
   j["mode"] = f.mode;
+  j["why"] = f.why;
   j["milliseconds"] = f.milliseconds;
+  j["times"] = {{"load", f.times.load},
+                {"shade", f.times.shade},
+                {"colour", f.times.colour},
+                {"write", f.times.write}};
   j["diagnostics"] = f.diagnostics;
   return j.dump();
 }
@@ -72,7 +77,8 @@ struct Server::Impl {
       res.set_content(preview.frame().diagnostics, "text/plain; charset=utf-8");
     });
     http.Get("/params", [this](const httplib::Request&, httplib::Response& res) {
-      res.set_content(params_json(preview.frame().params), "application/json");
+      const Frame f = preview.frame();
+      res.set_content(params_json(f.params, f.choices), "application/json");
     });
     http.Get("/views", [this](const httplib::Request&, httplib::Response& res) {
       res.set_content(preview.views_json(), "application/json");

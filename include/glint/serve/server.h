@@ -1,7 +1,9 @@
-// `glint serve`: a live preview of one scene over local HTTP. Renders with batch::run_job (the
-// same load, OCIO display/view and PNG writer as `glint render`, into a private temp folder),
-// re-renders when a file the scene reads changes (polled) or a parameter is set from the page,
-// and pushes "frame" events to the page as Server-Sent Events. Prints nothing.
+// `glint serve`: a live preview of one scene over local HTTP. Each frame goes through the same
+// steps as `glint render` (scene::load_scene with the overrides, batch::plan_outputs, the OCIO
+// processor, io::write_image of a PNG into a private temp folder), rendered or re-shaded from
+// the last visibility (serve/reshader.h), whenever a file the scene reads changes (polled) or
+// a parameter or the view is set from the page; "frame" events go to the page as Server-Sent
+// Events. Prints nothing.
 #pragma once
 
 #include <chrono>
@@ -31,13 +33,24 @@ bool host_allowed(const std::string& host_header, const std::string& bind, int p
 // One Server-Sent Event: "event: NAME\n", one "data: LINE\n" per line of `data`, then "\n".
 std::string sse_message(const std::string& event, const std::string& data);
 
-// The parameters as a JSON array [{"name", "value", "kind": "number"|"vector"|"text",
-// "min", "max", "step"} ...] in name order; min/max/step only for numbers: the default range
-// of SPEC "Live preview" (0 to 4 x |value|, or -1 to 1 for 0; negative values mirrored).
-std::string params_json(const std::map<std::string, std::string>& params);
+// The parameters as a JSON array [{"name", "value", "kind": "choice"|"number"|"vector"|"text",
+// "choices", "min", "max", "step"} ...] in name order; "choices" (the words of the menu) for
+// a parameter whose `choices` entry holds its value (serve/param_choices.h); min/max/step
+// only for numbers: the default range of SPEC "Live preview" (0 to 4 x |value|, or -1 to 1
+// for 0; negative values mirrored).
+std::string params_json(const std::map<std::string, std::string>& params,
+                        const std::map<std::string, std::vector<std::string>>& choices = {});
 
 // The page: one HTML string with its script, served at "/".
 const std::string& page_html();
+
+// Server-side milliseconds of one frame, by step.
+struct FrameTimes {
+  double load = 0;    // read, parse and build the scene with the overrides
+  double shade = 0;   // render or re-shade
+  double colour = 0;  // plan the output and apply the OCIO processor
+  double write = 0;   // encode the PNG and read its bytes back
+};
 
 // What the page shows, as of the last render attempt.
 struct Frame {
@@ -46,10 +59,17 @@ struct Frame {
   std::string png;            // bytes of the last good image; empty before the first
   std::string diagnostics;    // format_diagnostics of the last attempt (empty: clean)
   bool ok = false;            // the last attempt rendered
-  std::string mode;           // "render" (the only path so far)
-  double milliseconds = 0;    // the last attempt's load + render + write time
+  // How the last good image was made: "render" (in full) or "reshade" (from the previous
+  // visibility), and why (serve/reshader.h: "only shading changed", "the first frame", "the
+  // camera changed", ...).
+  std::string mode;
+  std::string why;
+  double milliseconds = 0;  // the last attempt's load + shade + colour + write time
+  FrameTimes times;         // the same by step
   std::map<std::string, std::string> params;  // resolved, from the last good load
-  std::vector<std::string> inputs;            // the files the watcher polls
+  // The menus of identifier parameters (serve/param_choices.h), from the last good load.
+  std::map<std::string, std::vector<std::string>> choices;
+  std::vector<std::string> inputs;  // the files the watcher polls
 };
 
 struct PreviewOptions {
@@ -78,11 +98,13 @@ class Preview {
   // Re-renders when a watched file's mtime changed since the last render; true if it did.
   bool poll_files();
 
-  // The pixel (x, y) (from the top-left) of the current image's debug layers, as JSON
-  // {"x", "y", "light", "values": {"R": v, "ambient.R": v, ...}}: every channel of an EXR
-  // rendered with --debug-layers (and --debug-light LIGHT when not empty), in scene-linear
-  // values before the display transform. Rendered on the first pick of a frame, then kept.
-  // An error (no image, a pixel outside, an unknown light) is returned as `error` text.
+  // The pixel (x, y) (from the top-left) of the last good image, as JSON {"x", "y", "light",
+  // "object", "material", "face", "values": {"R": v, "ambient.R": v, ...}}: the object and
+  // material the pixel shows (null on the background; "face" "front" or "back"), and every
+  // channel `glint render --debug-layers --bit-depth 32` (with --debug-light LIGHT when not
+  // empty) writes to an EXR: scene-linear floats before the display transform. Re-shaded from the frame's
+  // visibility on the first pick of a frame and light, then kept. An error (no image, a pixel
+  // outside, an unknown light) is returned as `error` text, as the CLI prints it.
   std::string pick(int x, int y, const std::string& light, std::string& error);
 
   Frame frame() const;

@@ -219,7 +219,8 @@ TEST_F(ServeTest, PickReadsTheCliDebugLayersAtThePixel) {
   ASSERT_TRUE(r);
   ASSERT_EQ(r->status, 200) << r->body;
   const nlohmann::json j = nlohmann::json::parse(r->body);
-  glint("render " + scene() + " -q --debug-light key -o " + dir_ + "/cli.exr");
+  // Full float values: what a 32-bit EXR of the debug layers holds.
+  glint("render " + scene() + " -q --debug-light key --bit-depth 32 -o " + dir_ + "/cli.exr");
   const FloatImage want = io::read_image(dir_ + "/cli.exr");
   const float* px = want.pixel(30, 20);
   ASSERT_EQ(j["values"].size(), size_t(want.channels()));
@@ -238,6 +239,65 @@ TEST_F(ServeTest, PickReadsTheCliDebugLayersAtThePixel) {
             glint("render " + scene() + " -q --debug-light kee -o " + dir_ + "/x.exr"));
 }
 
+TEST_F(ServeTest, PickNamesTheObjectAndMaterialAtThePixel) {
+  auto r = client_->Get("/pick?x=32&y=24");
+  ASSERT_EQ(r->status, 200) << r->body;
+  nlohmann::json j = nlohmann::json::parse(r->body);
+  EXPECT_EQ(j["object"], "ball");
+  EXPECT_EQ(j["material"], "red");
+  EXPECT_EQ(j["face"], "front");
+  r = client_->Get("/pick?x=0&y=0");
+  ASSERT_EQ(r->status, 200) << r->body;
+  j = nlohmann::json::parse(r->body);
+  EXPECT_TRUE(j["object"].is_null());
+  EXPECT_TRUE(j["material"].is_null());
+  EXPECT_EQ(j["values"]["R"].get<float>(), 0.0f);  // the default background
+}
+
+TEST_F(ServeTest, ASliderMoveReshadesAndAGeometryChangeRenders) {
+  const Frame first = preview_->frame();
+  EXPECT_EQ(first.mode, "render");
+  EXPECT_EQ(first.why, "the first frame");
+  ASSERT_EQ(preview_->set_param("shininess", "64"), "");
+  const Frame moved = preview_->frame();
+  EXPECT_EQ(moved.mode, "reshade");
+  EXPECT_EQ(moved.why, "only shading changed");
+  glint("render " + scene() + " -q --set shininess=64 -o " + dir_ + "/cli64.png");
+  expect_same_pixels(moved.png, dir_ + "/cli64.png");
+
+  // A saved file that moves the ball renders again, with the overrides kept.
+  std::this_thread::sleep_for(std::chrono::milliseconds(20));  // a new mtime
+  std::string text = kScene;
+  text.replace(text.find("shading phong"), 13, "shading phong  translate [0.5 0 0]");
+  write("scene.glint", text);
+  EXPECT_TRUE(preview_->poll_files());
+  const Frame saved = preview_->frame();
+  EXPECT_EQ(saved.mode, "render");
+  EXPECT_EQ(saved.why, "the geometry of object \"ball\" changed");
+  glint("render " + scene() + " -q --set shininess=64 -o " + dir_ + "/cli_saved.png");
+  expect_same_pixels(saved.png, dir_ + "/cli_saved.png");
+}
+
+TEST_F(ServeTest, AShadingParamIsAMenuOfTheModels) {
+  write(
+      "menu.glint",
+      "glint 1\nimage { size 32 24 }\nparam model = phong\nparam k = 8\n"
+      "light key point { position [2 2 3] }\n"
+      "object ball { icosphere 2  shading $model  material { shininess $k  specular [1 1 1] } }\n");
+  Preview preview(PreviewOptions{dir_ + "/menu.glint", {}, 1});
+  preview.render();
+  const Frame f = preview.frame();
+  ASSERT_TRUE(f.ok) << f.diagnostics;
+  EXPECT_EQ(params_json(f.params, f.choices),
+            R"([{"name":"k","value":"8","kind":"number","min":0.0,"max":32.0,"step":0.032},)"
+            R"({"name":"model","value":"phong","kind":"choice","choices":["flat",)"
+            R"("flat_provoking","gouraud","phong","blinn_phong","gooch","cel"]}])");
+  ASSERT_EQ(preview.set_param("model", "cel"), "");
+  EXPECT_EQ(preview.frame().mode, "reshade");
+  glint("render " + dir_ + "/menu.glint -q --set model=cel -o " + dir_ + "/cel.png");
+  expect_same_pixels(preview.frame().png, dir_ + "/cel.png");
+}
+
 TEST_F(ServeTest, EventStreamSendsTheFrame) {
   std::string received;
   client_->Get("/events", [&](const char* data, size_t n) {
@@ -246,10 +306,15 @@ TEST_F(ServeTest, EventStreamSendsTheFrame) {
   });
   const Frame f = preview_->frame();
   const std::string ms = nlohmann::json(f.milliseconds).dump();
+  const std::string times = nlohmann::ordered_json({{"load", f.times.load},
+                                                    {"shade", f.times.shade},
+                                                    {"colour", f.times.colour},
+                                                    {"write", f.times.write}})
+                                .dump();
   EXPECT_EQ(received.substr(0, received.find("\n\n") + 2),
             "event: frame\ndata: {\"serial\":1,\"image_serial\":1,\"ok\":true,\"mode\":"
-            "\"render\",\"milliseconds\":" +
-                ms + ",\"diagnostics\":\"\"}\n\n");
+            "\"render\",\"why\":\"the first frame\",\"milliseconds\":" +
+                ms + ",\"times\":" + times + ",\"diagnostics\":\"\"}\n\n");
 }
 
 }  // namespace
