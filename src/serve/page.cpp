@@ -114,7 +114,7 @@ $("image").addEventListener("click", e => {
   fetch("/pick?" + new URLSearchParams({x, y, light: $("light").value})).then(async r => {
     if (!r.ok) { $("pick").textContent = await r.text(); return; }
     const j = await r.json();
-    $("pick").textContent = "pixel " + j.x + " " + j.y + (j.light ? ", light " + j.light : "") + "\n" +
+    $("pick").textContent = "pixel " + j.x + " " + j.y + " of image " + j.image + (j.light ? ", light " + j.light : "") + "\n" +
       (j.object === null ? "background (no object)" : "object " + j.object + ", material " + j.material + " (" + j.face + " face)") + "\n" +
       Object.entries(j.values).map(([k, v]) => k.padEnd(14) + v.toFixed(6)).join("\n");
   });

@@ -392,6 +392,7 @@ std::string Preview::pick(int x, int y, const std::string& light, std::string& e
   nlohmann::ordered_json j;
   j["x"] = x;
   j["y"] = y;
+  j["image"] = serial;
   j["light"] = light;
   const std::optional<PixelSurface> surface = surface_at(m.objects, *m.scene, x, y);
   j["object"] = surface ? nlohmann::ordered_json(surface->object) : nullptr;

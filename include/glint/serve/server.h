@@ -98,13 +98,14 @@ class Preview {
   // Re-renders when a watched file's mtime changed since the last render; true if it did.
   bool poll_files();
 
-  // The pixel (x, y) (from the top-left) of the last good image, as JSON {"x", "y", "light",
-  // "object", "material", "face", "values": {"R": v, "ambient.R": v, ...}}: the object and
-  // material the pixel shows (null on the background; "face" "front" or "back"), and every
-  // channel `glint render --debug-layers --bit-depth 32` (with --debug-light LIGHT when not
-  // empty) writes to an EXR: scene-linear floats before the display transform. Re-shaded from the frame's
-  // visibility on the first pick of a frame and light, then kept. An error (no image, a pixel
-  // outside, an unknown light) is returned as `error` text, as the CLI prints it.
+  // The pixel (x, y) (from the top-left) of the last good image, as JSON {"x", "y", "image",
+  // "light", "object", "material", "face", "values": {"R": v, "ambient.R": v, ...}}: the
+  // image's serial (Frame::image_serial); the object and material the pixel shows (null on
+  // the background; "face" "front" or "back"); every channel that `glint render
+  // --debug-layers --bit-depth 32` (with --debug-light LIGHT when not empty) writes to an
+  // EXR: scene-linear floats before the display transform. Re-shaded from the frame's
+  // visibility on the first pick of a frame and light, then kept. An error (no image, a
+  // pixel outside, an unknown light) is returned as `error` text, as the CLI prints it.
   std::string pick(int x, int y, const std::string& light, std::string& error);
 
   Frame frame() const;

@@ -246,6 +246,7 @@ TEST_F(ServeTest, PickNamesTheObjectAndMaterialAtThePixel) {
   EXPECT_EQ(j["object"], "ball");
   EXPECT_EQ(j["material"], "red");
   EXPECT_EQ(j["face"], "front");
+  EXPECT_EQ(j["image"], preview_->frame().image_serial);
   r = client_->Get("/pick?x=0&y=0");
   ASSERT_EQ(r->status, 200) << r->body;
   j = nlohmann::json::parse(r->body);
