@@ -8,6 +8,7 @@
 #include "glint/parse/lexer.h"
 #include "glint/parse/parser.h"
 #include "glint/scene/build.h"
+#include "glint/scene/load.h"
 // scene/ keeps its word tables private (src/scene/); they are the one list of the words.
 #include "scene/enum_words.h"
 
@@ -54,6 +55,7 @@ Choices param_choices(const ast::Document& doc) {
 }
 
 Choices param_choices(const std::string& path) {
+  if (scene::is_gltf_path(path)) return {};  // a glTF file on its own has no parameters
   SourceManager sources;
   // The load's own budgets: the render's load has already reported any excess.
   sources.set_budget(scene::kMaxIncludeFiles, scene::kMaxTotalSourceBytes, "", "");
