@@ -107,10 +107,11 @@ $("copy").addEventListener("click", () => {
   $("setargs").select();
   if (navigator.clipboard) navigator.clipboard.writeText($("setargs").value).catch(() => {});
 });
-$("image").addEventListener("click", e => {
-  const img = $("image");
-  const x = Math.floor(e.offsetX * img.naturalWidth / img.clientWidth);
-  const y = Math.floor(e.offsetY * img.naturalHeight / img.clientHeight);
+// The picked pixel, read again from each new image once the page is idle (not during a drag:
+// a pick re-shades with the debug layers, which would delay the next frame).
+let picked = null, repick = 0;
+const kRepickIdleMs = 300;
+function pick(x, y) {
   fetch("/pick?" + new URLSearchParams({x, y, light: $("light").value})).then(async r => {
     if (!r.ok) { $("pick").textContent = await r.text(); return; }
     const j = await r.json();
@@ -118,6 +119,12 @@ $("image").addEventListener("click", e => {
       (j.object === null ? "background (no object)" : "object " + j.object + ", material " + j.material + " (" + j.face + " face)") + "\n" +
       Object.entries(j.values).map(([k, v]) => k.padEnd(14) + v.toFixed(6)).join("\n");
   });
+}
+$("image").addEventListener("click", e => {
+  const img = $("image");
+  picked = {x: Math.floor(e.offsetX * img.naturalWidth / img.clientWidth),
+            y: Math.floor(e.offsetY * img.naturalHeight / img.clientHeight)};
+  pick(picked.x, picked.y);
 });
 const events = new EventSource("/events");
 events.addEventListener("frame", e => {
@@ -131,6 +138,10 @@ events.addEventListener("frame", e => {
   if (f.image_serial > 0) {
     $("image").src = "/image.png?v=" + f.image_serial;
     $("frame").textContent = f.image_serial;
+    if (picked) {
+      clearTimeout(repick);
+      repick = setTimeout(() => pick(picked.x, picked.y), kRepickIdleMs);
+    }
   }
   loadParams();
 });

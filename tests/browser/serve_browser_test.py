@@ -242,6 +242,12 @@ def main():
         check(re.fullmatch(RESHADED, page.status()) is not None,
               "another shading model re-shades: " + page.status())
         same_as_cli(page, "cel", [f"shininess={sent}", "model=cel"], "after choosing cel")
+        shown_image = page.frame()
+        page.wait(lambda: f" of image {shown_image}, " in d.find_element(By.ID, "pick").text,
+                  "the pick read again from the new image")
+        check(d.find_element(By.ID, "pick").text.startswith(
+              picked.split(" of image ")[0] + f" of image {shown_image}, light key\n"
+              "object ball, material blue"), "the picked pixel follows the new image")
 
         ms, height = page.move_slider("height", 1.2)
         check(re.fullmatch(r'rendered in [0-9.]+ ms \(the geometry of object "ball" changed\)',
@@ -250,6 +256,8 @@ def main():
         same_as_cli(page, "height", [f"shininess={sent}", "model=cel", f"height={height}"],
                     "after the height slider")
 
+        # Measured without a pick to follow (its re-shade with layers could fall into a move).
+        d.execute_script("picked = null")
         small_reshade = latencies(page, "shininess", [16, 96, 48, 112, 24, 80, 40], "reshade",
                                   check)
         small_render = latencies(page, "height", [1.1, 0.9, 1.3, 1.0, 1.2], "render", check)
