@@ -44,6 +44,7 @@ constexpr std::array kLightKeys{
     KeySpec{"attenuation", 1, none, nullptr, "attenuation [CONSTANT LINEAR QUADRATIC]"},
     KeySpec{"cutoff", 1, none, nullptr, "cutoff ANGLE (e.g. cutoff 30deg)"},
     KeySpec{"exponent", 1, none, nullptr, "exponent NUMBER"},
+    KeySpec{"range", 1, none, nullptr, "range DISTANCE"},
 };
 constexpr BlockSchema kLight{"light", kLightKeys};
 

@@ -142,6 +142,8 @@ Light gltf_light(const io::GltfLight& src, const mat4& placement, float intensit
       l.constant_attenuation = 0.0f;
       l.linear_attenuation = 0.0f;
       l.quadratic_attenuation = 1.0f;
+      // KHR_lights_punctual: range is unaffected by the node's (and the entry's) scale.
+      if (src.range > 0.0f) l.range = src.range;
       if (src.type == io::GltfLightType::spot) {
         l.cutoff_deg = degrees(src.outer_cone);
         l.exponent = gltf_spot_exponent(src.inner_cone, src.outer_cone);
@@ -164,7 +166,7 @@ WorldBounds world_bounds(const std::vector<Object>& objects) {
 }
 
 GltfImport import_gltf(const io::GltfModel& model, const GltfImportOptions& options, FileLoc loc,
-                       Diagnostics& diags) {
+                       Diagnostics& /*diags: the mapping has no warning of its own today*/) {
   GltfImport out;
   for (const io::GltfMaterial& m : model.materials) out.materials.push_back(gltf_material(m, loc));
   const Material fallback = [&] {
@@ -208,10 +210,6 @@ GltfImport import_gltf(const io::GltfModel& model, const GltfImportOptions& opti
 
   for (const io::GltfLight& l : model.lights) {
     out.lights.push_back(gltf_light(l, options.placement, options.light_intensity_scale, loc));
-    if (l.range > 0.0f && l.type != io::GltfLightType::directional)
-      diags.warning(loc, fmt::format("{}: light \"{}\": range {} is not honoured yet; its "
-                                     "inverse-square falloff continues past it",
-                                     model.path, l.name, l.range));
   }
 
   const WorldBounds bounds = world_bounds(out.objects);

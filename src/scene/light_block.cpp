@@ -129,6 +129,18 @@ void build_light(const ast::Entry& block, BuildContext& cx) {
       attenuation(*v, l, cx);
     } else if (e.key == "cutoff") {
       cutoff(*v, l, cx);
+    } else if (e.key == "range") {
+      // A glint extension beyond GL (KHR_lights_punctual's range): see SPEC section 6.
+      if (auto x = val.positive(*v, "range")) {
+        if (l.type == LightType::directional) {
+          r.no_effect(e,
+                      "\"range\" has no effect on a directional light: it is infinitely far "
+                      "away",
+                      "range limits point and spot lights; remove it");
+        } else {
+          l.range = float(*x);
+        }
+      }
     } else if (e.key == "exponent") {
       // No upper bound, as for shininess: GL's 128 (GL_SPOT_EXPONENT) is a limit of its
       // implementations; every model here computes c^e exactly at any exponent (the

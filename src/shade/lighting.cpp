@@ -33,6 +33,8 @@ EyeLight to_eye(const Light& light, const mat4& view) {
     e.kl = light.linear_attenuation;
     e.kq = light.quadratic_attenuation;
     e.attenuated = e.kc != 1.0f || e.kl != 0.0f || e.kq != 0.0f;
+    e.ranged = light.range != kNoLightRange;
+    e.range = light.range;
   }
   return e;
 }
@@ -58,6 +60,17 @@ struct LightSample {
   float spot;
 };
 
+// KHR_lights_punctual's range window at distance `dist`: clamp(1 - (d/range)^4, 0, 1)^2; 0
+// at d >= range (and for a NaN distance). lighting_batch.cpp's apply_range repeats these
+// operations in this order.
+inline float range_window(float dist, float range) {
+  const float q = dist / range;
+  const float q2 = q * q;
+  const float t = 1.0f - q2 * q2;
+  const float c = t > 0.0f ? t : 0.0f;  // t <= 1 always: q^4 >= 0
+  return c * c;
+}
+
 inline LightSample sample_light(const EyeLight& l, vec3 p) {
   LightSample s{l.to_light, 1.0f, 1.0f};
   if (l.positional) {
@@ -70,6 +83,7 @@ inline LightSample sample_light(const EyeLight& l, vec3 p) {
       // FLT_MIN: kc = 0 at d = 0 stays finite (see lighting.h); no effect on any other input.
       s.attenuation = 1.0f / std::max(l.kc + l.kl * dist + l.kq * dd, FLT_MIN);
     }
+    if (l.ranged) s.attenuation = s.attenuation * range_window(dd * inv, l.range);
   }
   if (l.spot) {
     const float c = -glm::dot(s.to_light, l.spot_direction);

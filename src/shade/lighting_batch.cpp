@@ -287,6 +287,23 @@ GLINT_BATCH_INLINE void sample_light(Block& b, const EyeLight& l) {
   }
 }
 
+// k *= the range window of a ranged positional light, right after sample_light (whose
+// square and root still hold d² and d): lighting.cpp's range_window, operation for operation.
+// Called only for lights with a range, so lights without one cost nothing more.
+GLINT_BATCH_INLINE void apply_range(Block& b, const EyeLight& l) {
+  const float range = l.range;
+  for (size_t i = 0; i < kBlock; ++i) {
+    const float dd = b.square[i];
+    const float inv_raw = 1.0f / b.root[i];
+    const float inv = dd > 0.0f ? inv_raw : 0.0f;
+    const float q = (dd * inv) / range;
+    const float q2 = q * q;
+    const float t = 1.0f - q2 * q2;
+    const float c = t > 0.0f ? t : 0.0f;
+    b.k[i] = b.k[i] * (c * c);
+  }
+}
+
 // k *= spot, spot = c > cos_cutoff ? c^exponent : 0 (strict, as Mesa).
 GLINT_BATCH_INLINE void apply_spot(Block& b, const EyeLight& l) {
   const float cos_cutoff = l.cos_cutoff;
@@ -411,8 +428,9 @@ GLINT_BATCH_INLINE void accumulate(Block& b, vec3 a, vec3 d, vec3 s) {
 GLINT_BATCH_INLINE void add_light(Block& b, const EyeLight& l, const Material& m,
                                   const MaterialInfo& mi, bool local, SpecularModel model) {
   sample_light(b, l);
+  if (l.ranged) apply_range(b, l);
   if (l.spot) apply_spot(b, l);
-  if (!any_nonzero(b.k)) return;  // the whole block outside the cone
+  if (!any_nonzero(b.k)) return;  // the whole block outside the cone or the range
   const vec3 a = m.ambient * l.ambient, d = m.diffuse * l.diffuse;
   if (!(mi.specular && l.has_specular) || !any_lit(b)) {
     accumulate<false, true>(b, a, d, vec3(0.0f));
@@ -491,6 +509,7 @@ GLINT_BATCH_INLINE void light_factors_impl(const LightingInputs& in, const Mater
     for (size_t li = 0; li < in.lights.size(); ++li) {
       const EyeLight& l = in.lights[li];
       sample_light(b, l);
+      if (l.ranged) apply_range(b, l);
       if (l.spot) apply_spot(b, l);
       LightFactors f;
       f.first = start;

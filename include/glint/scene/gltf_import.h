@@ -83,8 +83,8 @@ float gltf_spot_exponent(float inner_cone, float outer_cone);
 //   point and spot: attenuation [0 0 1] (glTF's inverse square, singular at d = 0);
 //   spot: cutoff = outerConeAngle in degrees, exponent = gltf_spot_exponent;
 //   directional: direction = the node's -Z in world space (where the light travels).
-// `range` has no GL equivalent and glint's Light no window yet: the light keeps its inverse
-// square past it, and import_gltf warns.
+//   point and spot: range (when the file gives one) = Light::range, unscaled by the node's
+//   or the entry's transform, as KHR_lights_punctual says; directional lights have none.
 Light gltf_light(const io::GltfLight& l, const mat4& placement, float intensity_scale, FileLoc loc);
 
 // Builds everything. Objects: model = placement × node world; a negative determinant

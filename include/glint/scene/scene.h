@@ -2,6 +2,7 @@
 // scene::build from the AST (and glTF). Not a scene graph; holds no parser state.
 #pragma once
 
+#include <limits>
 #include <map>
 #include <memory>
 #include <optional>
@@ -32,6 +33,8 @@ enum class Projection { perspective, orthographic };
 
 // Cutoff value meaning "no cone" (GL's GL_SPOT_CUTOFF 180).
 inline constexpr float kNoSpotCutoffDeg = 180.0f;
+// Range value meaning "no range window" (GL's lights reach everywhere).
+inline constexpr float kNoLightRange = std::numeric_limits<float>::infinity();
 
 struct Light {
   std::string name;
@@ -47,6 +50,9 @@ struct Light {
   float quadratic_attenuation = 0.0f;
   float cutoff_deg = kNoSpotCutoffDeg;  // [0, 90] or 180
   float exponent = 0.0f;                // spot exponent, >= 0
+  // Point and spot: beyond this distance the light adds nothing; below it the attenuation is
+  // scaled by KHR_lights_punctual's window clamp(1 - (d/range)^4, 0, 1)^2. > 0; infinite: none.
+  float range = kNoLightRange;
   FileLoc loc = kNoLoc;
 };
 

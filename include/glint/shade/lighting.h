@@ -22,6 +22,11 @@ struct EyeLight {
   vec3 ambient{0.0f}, diffuse{1.0f}, specular{1.0f};
   float kc = 1.0f, kl = 0.0f, kq = 0.0f;
   bool attenuated = false;  // positional and (kl != 0 || kq != 0 || kc != 1)
+  // Positional with a finite Light::range: the attenuation is multiplied by the window
+  // w = clamp(1 - (d/range)^4, 0, 1)^2 (KHR_lights_punctual's recommendation), so w = 0 at and
+  // beyond the range. Lights without a range skip it entirely (no per-sample test).
+  bool ranged = false;
+  float range = kNoLightRange;
   // Precomputed so light_point can skip work; derived from the fields above by to_eye.
   bool has_specular = true;            // specular != 0
   vec3 half_vector{0.0f, 0.0f, 1.0f};  // directional: normalize(to_light + (0,0,1)), Mesa's
@@ -52,6 +57,7 @@ struct LightingInputs {
 // channel of shininess; shininess 0 gives 1 (x^0 = 1, pow(0,0) = 1, as glref's phong shader).
 // `p` is the eye-space point, `n` the eye-space normal as the normals policy left it (GL does
 // not renormalise for you), already negated for the back face of a two-sided model.
+// att includes the range window of a ranged light (EyeLight::ranged).
 // Singularities, guarded so the result is never NaN: a point exactly at a positional light
 // (d = 0) has no direction to it, so L = 0 there (no diffuse or specular; a cone excludes
 // it); the attenuation denominator is kept >= FLT_MIN, so kc = 0 at d = 0 gives a huge but

@@ -64,6 +64,45 @@ TEST(Render, IdenticalAtAnyThreadCount) {
   }
 }
 
+TEST(Render, RangedLightAnalyticAndIdenticalAtAnyThreadCount) {
+  // A wall facing the eye (z = 0), a point light 1 unit in front of it with range 1.5:
+  // at d the colour is n.L · clamp(1 - (d/1.5)^4, 0, 1)^2 (diffuse 1, no attenuation), and
+  // beyond 1.5 nothing at all. 64 px over 4 units: pixel (i, j) is at x = (i + 0.5)/16 - 2.
+  for (const char* shading : {"phong", "blinn_phong"}) {
+    std::string text = R"(glint 1
+image  { size 64 64  background [0 0 0] }
+camera { projection orthographic  height 4  position [0 0 5]  look_at [0 0 0] }
+ambient [0 0 0]
+light bulb point { position [0 0 1]  specular 0  range 1.5 }
+object wall { plane 8  rotate 90deg [1 0 0]  scale 3  shading SHADING
+              material { ambient [0 0 0]  diffuse [1 1 1]  specular [0 0 0] } }
+)";
+    text.replace(text.find("SHADING"), 7, shading);
+    const Scene sc = scene_from(text);
+    ASSERT_EQ(sc.lights.at(0).range, 1.5f);
+    RenderOptions one, two, eight;
+    one.threads = 1;
+    two.threads = 2;
+    eight.threads = 8;
+    const FloatImage a = render(sc, one).image;
+    EXPECT_TRUE(a.pixels == render(sc, two).image.pixels) << shading;
+    EXPECT_TRUE(a.pixels == render(sc, eight).image.pixels) << shading;
+    for (auto [i, j] : {std::pair{32, 32}, std::pair{40, 30}, std::pair{50, 20}}) {
+      const double x = (i + 0.5) / 16 - 2, y = 2 - (j + 0.5) / 16;
+      const double d = std::sqrt(x * x + y * y + 1.0);
+      const double q4 = std::pow(d / 1.5, 4.0);
+      const double want = (1.0 / d) * std::pow(std::max(1.0 - q4, 0.0), 2.0);
+      EXPECT_NEAR(a.pixel(i, j)[0], want, 1e-6) << shading << " " << i << "," << j;
+      EXPECT_NEAR(a.pixel(i, j)[2], want, 1e-6) << shading << " " << i << "," << j;
+    }
+    EXPECT_GT(a.pixel(40, 30)[0], 0.1f);
+    // d = sqrt(1 + 1.4^2 + 0) > 1.5 at x = 1.40625: exactly black, as the corners.
+    EXPECT_EQ(a.pixel(54, 32)[0], 0.0f);
+    EXPECT_EQ(a.pixel(0, 0)[0], 0.0f);
+    EXPECT_EQ(a.pixel(63, 63)[1], 0.0f);
+  }
+}
+
 TEST(Render, ReusedBuffersGiveTheSameImage) {
   // Frame after frame into one result: other sizes and sample counts in between, and a
   // result whose visible frame is still held elsewhere (it must not be overwritten).

@@ -314,6 +314,7 @@ TEST(GltfImport, LampLightsMapToGlLights) {
   EXPECT_EQ(l.quadratic_attenuation, 1.0f);
   EXPECT_EQ(l.cutoff_deg, kNoSpotCutoffDeg);
   EXPECT_EQ(lamp.lights[1].diffuse, vec3(1.5f));  // no colour: white
+  for (const Light& each : lamp.lights) EXPECT_EQ(each.range, kNoLightRange) << each.name;  // none
   GltfImportOptions half;
   half.light_intensity_scale = 0.5f;
   EXPECT_EQ(
@@ -350,12 +351,10 @@ TEST(GltfImport, SpotConesAndDirectionalLights) {
   o.placement = glm::rotate(mat4(1.0f), float(std::numbers::pi / 2), vec3(0, 1, 0));
   Diagnostics d;
   const GltfImport s = import_gltf(m, o, kEntry, d);
-  ASSERT_EQ(d.items().size(), 1u);
-  EXPECT_EQ(d.items()[0].severity, Severity::warning);
-  EXPECT_EQ(d.items()[0].message,
-            "lights.gltf: light \"s\": range 5 is not honoured yet; its inverse-square falloff "
-            "continues past it");
+  EXPECT_TRUE(d.items().empty());  // the range is honoured, not warned about
   EXPECT_EQ(s.lights[0].type, LightType::spot);
+  EXPECT_EQ(s.lights[0].range, 5.0f);
+  EXPECT_EQ(s.lights[1].range, kNoLightRange);
   EXPECT_NEAR(s.lights[0].cutoff_deg, 45.0f, 1e-5);
   EXPECT_NEAR(s.lights[0].exponent, 7.72816f, 1e-4);
   // Rotated 90 deg about y: (1, 2, 3) -> (3, 2, -1); -z -> -x.
@@ -366,6 +365,32 @@ TEST(GltfImport, SpotConesAndDirectionalLights) {
   EXPECT_NEAR(s.lights[1].direction.x, -1.0f, 1e-6);
   EXPECT_EQ(s.lights[1].diffuse, vec3(3.0f));
   EXPECT_EQ(s.lights[1].constant_attenuation, 1.0f);  // untouched: no distance
+}
+
+TEST(GltfImport, RangeIsKeptUnscaledAndOnlyForPositionalLights) {
+  // KHR_lights_punctual: range is unaffected by scale, so a model placed at 10x keeps it.
+  io::GltfModel m;
+  m.path = "lights.gltf";
+  io::GltfLight bulb;
+  bulb.name = "bulb";
+  bulb.type = io::GltfLightType::point;
+  bulb.range = 2.5f;
+  io::GltfLight sun = bulb;
+  sun.name = "sun";
+  sun.type = io::GltfLightType::directional;
+  io::GltfLight open = bulb;
+  open.name = "open";
+  open.range = 0.0f;  // absent in the file
+  m.lights = {bulb, sun, open};
+  GltfImportOptions o;
+  o.placement = glm::scale(mat4(1.0f), vec3(10.0f));
+  Diagnostics d;
+  const GltfImport s = import_gltf(m, o, kEntry, d);
+  EXPECT_TRUE(d.items().empty());
+  ASSERT_EQ(s.lights.size(), 3u);
+  EXPECT_EQ(s.lights[0].range, 2.5f);
+  EXPECT_EQ(s.lights[1].range, kNoLightRange);
+  EXPECT_EQ(s.lights[2].range, kNoLightRange);
 }
 
 TEST(GltfImport, CamerasKeepTheirNodeTransform) {

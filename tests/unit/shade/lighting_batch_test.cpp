@@ -197,6 +197,13 @@ std::vector<EyeLight> light_set(std::mt19937& rng, const mat4& view) {
           if (type == LightType::directional && attenuated) continue;  // dropped anyway
           ls.push_back(to_eye(random_light(rng, type, attenuated, cone, exponent), view));
         }
+  // Ranged point and spot lights: the points (|p| <= 3) lie inside, at and beyond the range.
+  for (LightType type : {LightType::point, LightType::spot})
+    for (bool attenuated : {false, true}) {
+      Light l = random_light(rng, type, attenuated, type == LightType::spot, 3.7f);
+      l.range = uniform(rng, 1.0f, 5.0f);
+      ls.push_back(to_eye(l, view));
+    }
   return ls;
 }
 
@@ -409,6 +416,28 @@ TEST(LightBatch, AnalyticSpotInsideOutsideAndOnTheEdge) {
   // Exponent 0: spot = 1 inside.
   e.spot_exponent = 0.0f;
   expect_rgb(batch_one(in, m, kP, kN, SpecularModel::blinn), kBase + kMa * kLa + kMd * kLd);
+}
+
+TEST(LightBatch, AnalyticRangeWindow) {
+  // The light 2 units above the point (L = n = +z), no attenuation: k = the window alone,
+  // clamp(1 - (2/range)^4, 0, 1)^2; at and beyond the range the light adds nothing.
+  Light l;
+  l.type = LightType::point;
+  l.position = kP + vec3(0, 0, 2);
+  l.ambient = {0.1f, 0.2f, 0.3f};
+  l.diffuse = {0.9f, 0.8f, 0.7f};
+  l.specular = {0.5f, 0.5f, 0.5f};
+  const Material m = analytic_material(10);
+  for (auto [range, window] : {std::pair{4.0f, 0.87890625}, std::pair{2.5f, 0.34857216},
+                               std::pair{2.0f, 0.0}, std::pair{1.0f, 0.0}}) {
+    l.range = range;
+    const EyeLight e = to_eye(l, mat4(1.0f));
+    const LightingInputs in{vec3(0.2f), false, std::span(&e, 1)};
+    expect_rgb(batch_one(in, m, kP, kN, SpecularModel::blinn),
+               kBase + window * (kMa * kLa + kMd * kLd + kMs * kLs));
+    EXPECT_EQ(batch_one(in, m, kP, kN, SpecularModel::blinn),
+              light_point(in, m, kP, kN, SpecularModel::blinn));
+  }
 }
 
 TEST(LightBatch, LightAtThePointIsFinite) {

@@ -240,6 +240,51 @@ TEST(Lighting, Attenuation) {
   }
 }
 
+TEST(Lighting, RangeWindowBelowAtAndBeyondTheRange) {
+  // The light 2 units straight above the point (d = 2 exactly, L = n = h = +z), glTF's
+  // inverse square [0 0 1]: att = 1/4 · clamp(1 - (2/range)^4, 0, 1)^2.
+  struct Case {
+    float range;
+    double window;
+  };
+  const Case cases[] = {
+      {4.0f, 0.87890625},                 // (1 - 1/16)^2
+      {2.5f, 0.5904 * 0.5904},            // (1 - 0.8^4)^2 = 0.34857216
+      {1e6f, 1.0},                        // far: 1 to float precision
+      {2.0f, 0.0},                        // at the range: nothing
+      {std::nextafter(2.0f, 0.0f), 0.0},  // just beyond it
+      {1.5f, 0.0},                        // beyond
+  };
+  for (const Case& c : cases) {
+    Light l = point_light(kP, vec3(0, 0, 1), 2.0f);
+    l.constant_attenuation = 0.0f;
+    l.quadratic_attenuation = 1.0f;
+    l.range = c.range;
+    const Rig s({l});
+    EXPECT_TRUE(s.lights[0].ranged);
+    const LightTerms t = light_terms(s.in, material(), kP, kN, SpecularModel::blinn, 0);
+    EXPECT_NEAR(t.focus_attenuation, 0.25 * c.window, kTol) << c.range;
+    expect_terms(s, material(), kP, kN, SpecularModel::blinn, expected(0.25 * c.window, 1, 1));
+    // A spot light with the same range multiplies the window with its cone factor.
+    l.type = LightType::spot;
+    l.direction = vec3(0.6f, 0.0f, -0.8f);  // c = 0.8 at the point
+    l.cutoff_deg = 45.0f;
+    l.exponent = 2.0f;
+    const Rig spot({l});
+    expect_terms(spot, material(), kP, kN, SpecularModel::blinn,
+                 expected(0.25 * c.window * 0.64, 1, 1));
+  }
+  // Without a range, and for a directional light, there is no window.
+  const Rig none({point_light()});
+  EXPECT_FALSE(none.lights[0].ranged);
+  Light sun = directional_light();
+  sun.range = 1.0f;
+  const Rig dir({sun});
+  EXPECT_FALSE(dir.lights[0].ranged);
+  expect_terms(dir, material(), kP, kN, SpecularModel::blinn,
+               expected(1.0, kNdotL, std::pow(kNdotH, 10.0)));
+}
+
 TEST(Lighting, AttenuatedSpotMultipliesBoth) {
   Light l = point_light();
   l.type = LightType::spot;
