@@ -129,12 +129,12 @@ constexpr std::array kObjectKeys{
 };
 constexpr BlockSchema kObject{"object", kObjectKeys};
 
-// `lines` is not one of these yet: a glTF object takes the top-level `lines` default only.
 constexpr std::array kGltfOverrideKeys{
     KeySpec{"material", 1, instead, &kMaterial, "material NAME | material { ... }"},
     KeySpec{"shading", 1, none, nullptr,
             "shading flat|flat_provoking|gouraud|phong|blinn_phong|gooch|cel"},
     KeySpec{"cull", 1, none, nullptr, "cull none|back|front"},
+    KeySpec{"lines", 0, required, &kLines, "lines { ... }"},
 };
 constexpr BlockSchema kGltfOverride{"override", kGltfOverrideKeys};
 
@@ -149,6 +149,7 @@ constexpr std::array kGltfKeys{
     KeySpec{"shading", 1, none, nullptr,
             "shading flat|flat_provoking|gouraud|phong|blinn_phong|gooch|cel"},
     KeySpec{"cull", 1, none, nullptr, "cull none|back|front"},
+    KeySpec{"lines", 0, required, &kLines, "lines { ... }"},
     KeySpec{"crease", 1, none, nullptr, "crease ANGLE"},
     KeySpec{"lights", 1, none, nullptr, "lights on|off"},
     KeySpec{"light_scale", 1, none, nullptr, "light_scale NUMBER"},

@@ -37,6 +37,9 @@ void report_model_keys(const MaterialDef& def, std::span<const ShadingModel> sha
                        std::string_view users, BuildContext& cx);
 // The keys of a `lines { ... }` block (top level or object).
 LineKeys lines_block(const ast::Entry& block, BuildContext& cx);
+// Sets every key that `over` sets on `under` (an object's keys over the default, an
+// override's over a gltf entry's).
+void overlay_lines(LineKeys& under, const LineKeys& over);
 // Gives every object its LineSettings (its own keys over the top-level default) and, when it
 // draws mesh edges, the adjacency of its mesh (built once per mesh).
 void resolve_lines(BuildContext& cx);

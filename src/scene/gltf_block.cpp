@@ -1,8 +1,9 @@
 // The `gltf NAME "PATH" { ... }` block: loads the file (io/gltf), maps it (scene/gltf_import),
 // places it by the block's transforms and applies the block's settings and overrides to each
-// object, in this order: the import's own values, the block's material/shading/cull, then
-// every `override` and `override_material` that matches, in file order (the last one to set
-// a key wins). Also `camera { gltf "NAME/CAMERA" }`, resolved after every entry is built.
+// object, in this order: the import's own values, the block's material/shading/cull/lines,
+// then every `override` and `override_material` that matches, in file order (the last one to
+// set a key wins; `lines` keys one by one, over the top-level `lines` default). Also `camera { gltf
+// "NAME/CAMERA" }`, resolved after every entry is built.
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -27,6 +28,7 @@ struct Appearance {
   FileLoc named_loc = kNoLoc;
   std::optional<ShadingModel> shading;
   std::optional<CullMode> cull;
+  std::optional<LineKeys> lines;  // `lines { ... }`: only the keys it sets
 };
 
 struct Override {
@@ -37,7 +39,7 @@ struct Override {
   bool matched = false;
 };
 
-// Reads a material, shading or cull entry into `look`; false for any other key.
+// Reads a material, shading, cull or lines entry into `look`; false for any other key.
 bool appearance_key(const ast::Entry& e, EntryReader& r, const std::string& owner, Appearance& look,
                     BuildContext& cx) {
   Values& val = cx.values;
@@ -61,6 +63,11 @@ bool appearance_key(const ast::Entry& e, EntryReader& r, const std::string& owne
     if (auto v = r.value(e)) look.cull = val.choice(*v, kCullWords);
     return true;
   }
+  if (e.key == "lines") {
+    r.use(e);
+    look.lines = lines_block(e, cx);
+    return true;
+  }
   return false;
 }
 
@@ -80,6 +87,8 @@ void apply(const Appearance& look, size_t index, std::vector<PendingMaterial>& p
   }
   if (look.shading) o.shading = *look.shading;
   if (look.cull) o.cull = *look.cull;
+  // Key by key, as an object's own `lines` over the default (resolve_lines).
+  if (look.lines) overlay_lines(cx.object_lines[index], *look.lines);
 }
 
 // The file named by string value `v`, relative to the scene file that holds it.

@@ -1,5 +1,6 @@
-// The `lines { ... }` block, at top level (the scene default) and in an object (its own keys
-// over the default), and the per-mesh adjacency the edge lines classify.
+// The `lines { ... }` block, at top level (the scene default), in an object (its own keys
+// over the default) and in a gltf entry and its overrides (gltf_block.cpp), and the per-mesh
+// adjacency the edge lines classify.
 #include <fmt/format.h>
 
 #include "glint/raster/lines.h"
@@ -51,6 +52,18 @@ LineKeys lines_block(const ast::Entry& block, BuildContext& cx) {
   }
   r.finish();
   return k;
+}
+
+void overlay_lines(LineKeys& under, const LineKeys& over) {
+  auto take = [](const auto& from, auto& to) {
+    if (from) to = from;
+  };
+  take(over.silhouette, under.silhouette);
+  take(over.boundary, under.boundary);
+  take(over.outline, under.outline);
+  take(over.crease_deg, under.crease_deg);
+  take(over.width, under.width);
+  take(over.color, under.color);
 }
 
 void resolve_lines(BuildContext& cx) {

@@ -65,6 +65,51 @@ TEST(LinesPass, SilhouetteOfAFacingCubeIsDrawnAtFullCoverage) {
   EXPECT_EQ(rgb(im, 10, 50), vec3(0, 0, 0));  // outside: background
 }
 
+TEST(LinesPass, GltfObjectDrawsTheLinesOfItsOverride) {
+  // Box.glb's unit cube scaled to [-1, 1]^3 stands where kCubeScene's cube does; the lines
+  // come from an override, the emissive material from the entry.
+  const std::string dir = std::string(GLINT_SOURCE_DIR) + "/tests/data/gltf/";
+  const std::string scene = R"(glint 1
+image  { size 100 100  background [0 0 0] }
+camera { projection orthographic  height 4  position [0 0 5]  look_at [0 0 0] }
+ambient [0 0 0]
+gltf box "Box/Box.glb" {
+  scale 2
+  material { ambient [0 0 0]  diffuse [0 0 0]  specular [0 0 0]  emission [0 0 1] }
+  LINES
+}
+)";
+  auto load = [&](const std::string& lines) {
+    SourceManager sources;
+    Diagnostics diags;
+    auto s =
+        scene::load_scene_text(dir + "t.glint", replace(scene, "LINES", lines), {}, sources, diags);
+    EXPECT_TRUE(s.has_value()) << format_diagnostics(diags, sources);
+    return s ? *s : Scene{};
+  };
+  const FloatImage with = render(load("override \"box/*\" { lines { silhouette on  crease off  "
+                                      "width 3  color [1 0 0] } }"),
+                                 {})
+                              .image;
+  const FloatImage without = render(load(""), {}).image;
+  for (int y : {30, 50, 70}) {
+    for (int x : {24, 25, 74, 75}) {
+      EXPECT_EQ(rgb(with, x, y), vec3(1, 0, 0)) << x << "," << y;  // full coverage
+      EXPECT_EQ(rgb(with, y, x), vec3(1, 0, 0)) << y << "," << x;
+      EXPECT_NE(rgb(without, x, y), vec3(1, 0, 0)) << x << "," << y;
+    }
+    EXPECT_NEAR(rgb(with, 26, y).r, 0.5f, 1e-6f);  // half covered, over the blue face
+    EXPECT_NEAR(rgb(with, 26, y).b, 0.5f, 1e-6f);
+  }
+  // Away from the silhouette the two images agree exactly.
+  for (int y = 30; y < 70; ++y) {
+    for (int x = 30; x < 70; ++x) ASSERT_EQ(rgb(with, x, y), rgb(without, x, y)) << x << "," << y;
+  }
+  EXPECT_EQ(rgb(with, 50, 50), vec3(0, 0, 1));
+  EXPECT_EQ(rgb(with, 10, 50), vec3(0, 0, 0));
+  EXPECT_EQ(rgb(without, 25, 50), vec3(0, 0, 1));
+}
+
 TEST(LinesPass, LinesBehindAnotherObjectAreHidden) {
   // A plane facing the eye at z = 2 covers the whole view: the cube's lines behind it vanish.
   const std::string wall =

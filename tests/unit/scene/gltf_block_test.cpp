@@ -129,6 +129,66 @@ TEST(GltfBlock, OverridesApplyInFileOrderLastWins) {
   EXPECT_EQ(wheel2.cull, CullMode::front);
 }
 
+TEST(GltfBlock, LinesPerEntryAndOverrideKeyByKeyLastWins) {
+  // The top-level default, then the entry's keys, then each matching override's, in file
+  // order, each setting only the keys it names.
+  auto l = load("lines { width 2 }\n" + kTruck +
+                " {\n"
+                "  lines { color [1 0 0]  crease 30deg }\n"
+                "  override \"truck/Wheels.001/*\" { lines { width 4 } }\n"
+                "  override_material \"wheel?\" { lines { color [0 1 0]  silhouette off } }\n"
+                "  override \"*/Wheels/0\" { lines { color [0 0 1] } }\n"
+                "}\n");
+  ASSERT_TRUE(l->scene) << l->text();
+  const Scene& s = *l->scene;
+  const Object& body = object(s, "truck/Cesium_Milk_Truck/0");  // the entry's keys only
+  ASSERT_TRUE(body.lines);
+  EXPECT_EQ(body.lines->width, 2.0f);
+  EXPECT_EQ(body.lines->color, vec3(1, 0, 0));
+  EXPECT_EQ(body.lines->crease_deg, std::optional<float>(30.0f));
+  EXPECT_TRUE(body.lines->silhouette);
+  EXPECT_TRUE(body.lines->boundary);
+  EXPECT_FALSE(body.lines->outline);
+  EXPECT_TRUE(body.adjacency);
+  const Object& wheel = object(s, "truck/Wheels/0");  // by material, then by object: blue
+  ASSERT_TRUE(wheel.lines);
+  EXPECT_EQ(wheel.lines->width, 2.0f);
+  EXPECT_EQ(wheel.lines->color, vec3(0, 0, 1));
+  EXPECT_FALSE(wheel.lines->silhouette);
+  EXPECT_EQ(wheel.lines->crease_deg, std::optional<float>(30.0f));
+  const Object& wheel2 = object(s, "truck/Wheels.001/0");  // by object, then by material
+  ASSERT_TRUE(wheel2.lines);
+  EXPECT_EQ(wheel2.lines->width, 4.0f);
+  EXPECT_EQ(wheel2.lines->color, vec3(0, 1, 0));
+  EXPECT_FALSE(wheel2.lines->silhouette);
+  EXPECT_EQ(wheel2.lines->crease_deg, std::optional<float>(30.0f));
+  // The wheels share one mesh, and so one adjacency.
+  EXPECT_EQ(wheel.mesh, wheel2.mesh);
+  EXPECT_EQ(wheel.adjacency, wheel2.adjacency);
+}
+
+TEST(GltfBlock, LinesOnlyWhereAskedAndCreaseOffOverrides) {
+  // Without a default, only the objects an override gives lines draw them; `crease off` in
+  // an override turns off the entry's crease.
+  auto l = load(kTruck +
+                " {\n"
+                "  override \"truck/Wheels*\" { lines { crease 10deg  width 1.5 } }\n"
+                "  override \"truck/Wheels.001/0\" { lines { crease off } }\n"
+                "}\n");
+  ASSERT_TRUE(l->scene) << l->text();
+  const Scene& s = *l->scene;
+  EXPECT_FALSE(object(s, "truck/Cesium_Milk_Truck/0").lines);
+  EXPECT_FALSE(object(s, "truck/Cesium_Milk_Truck/0").adjacency);
+  const Object& wheel = object(s, "truck/Wheels/0");
+  ASSERT_TRUE(wheel.lines);
+  EXPECT_EQ(wheel.lines->crease_deg, std::optional<float>(10.0f));
+  EXPECT_EQ(wheel.lines->width, 1.5f);
+  const Object& wheel2 = object(s, "truck/Wheels.001/0");
+  ASSERT_TRUE(wheel2.lines);
+  EXPECT_EQ(wheel2.lines->crease_deg, std::nullopt);
+  EXPECT_EQ(wheel2.lines->width, 1.5f);
+}
+
 TEST(GltfBlock, GlobRule) {
   EXPECT_TRUE(gltf_name_matches("truck/*", "truck/Wheels/0"));
   EXPECT_TRUE(gltf_name_matches("*", ""));
