@@ -27,6 +27,14 @@ std::string a_block(std::string_view name) {
 
 // Keeps hints short: the list of keys is shown only when no close match exists.
 std::string key_hint(const std::string& word, const BlockSchema& schema) {
+  // GL's names first: "did you mean" would offer `shininess` for GL_SHININESS but nothing
+  // for spot_cutoff.
+  if (const GlKeyName* gl = gl_key_name(word)) {
+    std::string hint = fmt::format("glint's key for OpenGL's {} is \"{}\"", gl->gl, gl->key);
+    if (!schema.find(gl->key)) hint += fmt::format(", in {}", gl->home);
+    if (!gl->note.empty()) hint += fmt::format(": {}", gl->note);
+    return hint;
+  }
   std::string best = suggest(word, schema.key_names());
   if (!best.empty()) return fmt::format("did you mean \"{}\"?", best);
   std::string all;
@@ -617,7 +625,7 @@ class FileParser {
       if (t.kind == TokenKind::eof || t.kind == TokenKind::rbrace) return;
       if (t.kind == TokenKind::identifier &&
           (schema.find(t.text) || (m_pos > start && first_on_line(m_pos)) ||
-           !suggest(t.text, schema.key_names()).empty())) {
+           !suggest(t.text, schema.key_names()).empty() || gl_key_name(t.text))) {
         return;
       }
       skip_one();

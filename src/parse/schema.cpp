@@ -196,7 +196,54 @@ constexpr std::array kRootKeys{
 };
 constexpr BlockSchema kRoot{"top level", kRootKeys};
 
+// GL's names for the lighting state (glLightfv, glMaterialfv, glLightModelfv) that glint
+// spells otherwise or splits differently; the ones glint spells the same (GL_DIFFUSE) only
+// count with their GL_ prefix.
+constexpr std::array kGlKeyNames{
+    GlKeyName{"GL_POSITION", "position", "light blocks"},
+    GlKeyName{"GL_SPOT_DIRECTION", "direction", "light blocks"},
+    GlKeyName{"GL_SPOT_CUTOFF", "cutoff", "light blocks"},
+    GlKeyName{"GL_SPOT_EXPONENT", "exponent", "light blocks"},
+    GlKeyName{"GL_CONSTANT_ATTENUATION", "attenuation", "light blocks",
+              "attenuation [CONSTANT LINEAR QUADRATIC] sets all three"},
+    GlKeyName{"GL_LINEAR_ATTENUATION", "attenuation", "light blocks",
+              "attenuation [CONSTANT LINEAR QUADRATIC] sets all three"},
+    GlKeyName{"GL_QUADRATIC_ATTENUATION", "attenuation", "light blocks",
+              "attenuation [CONSTANT LINEAR QUADRATIC] sets all three"},
+    GlKeyName{"GL_AMBIENT", "ambient", "light and material blocks"},
+    GlKeyName{"GL_DIFFUSE", "diffuse", "light and material blocks"},
+    GlKeyName{"GL_SPECULAR", "specular", "light and material blocks"},
+    GlKeyName{"GL_EMISSION", "emission", "material blocks"},
+    GlKeyName{"GL_SHININESS", "shininess", "material blocks"},
+    GlKeyName{"GL_LIGHT_MODEL_AMBIENT", "ambient", "the top level"},
+    GlKeyName{"GL_LIGHT_MODEL_TWO_SIDE", "two_sided", "the lighting block"},
+    GlKeyName{"GL_LIGHT_MODEL_LOCAL_VIEWER", "local_viewer", "the lighting block"},
+};
+
+bool equal_ignoring_case(std::string_view a, std::string_view b) {
+  if (a.size() != b.size()) return false;
+  for (size_t i = 0; i < a.size(); ++i) {
+    auto lower = [](char c) { return c >= 'A' && c <= 'Z' ? char(c - 'A' + 'a') : c; };
+    if (lower(a[i]) != lower(b[i])) return false;
+  }
+  return true;
+}
+
 }  // namespace
+
+const GlKeyName* gl_key_name(std::string_view word) {
+  constexpr std::string_view kPrefix = "GL_";
+  const bool prefixed =
+      word.size() > kPrefix.size() && equal_ignoring_case(word.substr(0, kPrefix.size()), kPrefix);
+  for (const GlKeyName& g : kGlKeyNames) {
+    if (prefixed ? equal_ignoring_case(word, g.gl)
+                 : equal_ignoring_case(word, g.gl.substr(kPrefix.size())) &&
+                       !equal_ignoring_case(word, g.key)) {
+      return &g;
+    }
+  }
+  return nullptr;
+}
 
 const KeySpec* BlockSchema::find(std::string_view key) const {
   for (const KeySpec& k : keys) {

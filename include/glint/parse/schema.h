@@ -36,6 +36,20 @@ struct BlockSchema {
   std::vector<std::string> key_names() const;
 };
 
+// An OpenGL name that users of GL's lighting write where glint has a key of its own
+// (`spot_direction`, `GL_SHININESS`), for the unknown-key hint.
+struct GlKeyName {
+  std::string_view gl;         // as GL spells it: "GL_SPOT_DIRECTION"
+  std::string_view key;        // glint's key: "direction"
+  std::string_view home;       // where that key is written: "light blocks"
+  std::string_view note = {};  // how glint's key differs, when it does
+};
+
+// The GL name `word` means, or null: GL_ names (GL_SHININESS, gl_diffuse) case-insensitively
+// with or without the prefix where the bare name is not a glint key itself (spot_direction,
+// constant_attenuation, light_model_two_side).
+const GlKeyName* gl_key_name(std::string_view word);
+
 // The top level of a file. `glint`, `param`, `include` and `repeat` are listed too; the
 // parser handles their special syntax (`glint 1`, `param NAME = VALUE`, `include "path"`,
 // `repeat NAME FROM..TO { ... }`, whose body takes light, material, object and repeat).
