@@ -228,6 +228,13 @@ class FileParser {
     }
   }
 
+  // True when the next token is an identifier on the current entry's line that is a key of
+  // `schema`, where a value was due: a name written without quotes that is also a key.
+  bool is_key_as_name(const BlockSchema& schema) const {
+    const Token& t = peek();
+    return t.kind == TokenKind::identifier && schema.find(t.text) && !first_on_line(m_pos);
+  }
+
   bool first_on_line(size_t index) const {
     return index == 0 || m_tokens[index - 1].loc.line != m_tokens[index].loc.line ||
            m_tokens[index - 1].loc.file != m_tokens[index].loc.file;
@@ -244,6 +251,34 @@ class FileParser {
     }
     while (int(e.values.size()) < spec.arity && is_value_start(peek(), &schema)) {
       e.values.push_back(parse_value(depth, spec.name_list));
+    }
+    if (e.values.empty() && spec.arity > 0 && is_key_as_name(schema)) {
+      // `material cube`: the name is also a key of this block, so the parser saw the value
+      // end there and `cube` start the next entry.
+      const Token& word = peek();
+      m_diags.error(
+          word.loc,
+          fmt::format("\"{}\" expects a value, found \"{}\", which is {}", e.key, word.text,
+                      schema.name == "top level" ? std::string("a top-level key")
+                                                 : fmt::format("a key of {} blocks", schema.name)),
+          fmt::format("a name that is also a key must be quoted: write {} \"{}\"", e.key,
+                      word.text));
+      e.malformed = true;
+      // Taken as the unquoted name with the rest of its entry, unless it starts an entry of
+      // its own (`material cube 2` in an object: `cube 2`).
+      const KeySpec& as_key = *schema.find(word.text);
+      const Token& after = m_tokens[m_pos + 1];
+      const bool named_block = spec.block == BlockRule::required && after.kind == TokenKind::lbrace;
+      const bool own_entry =
+          !named_block &&
+          (as_key.arity > 0 ? is_value_start(after, &schema)
+                            : as_key.block != BlockRule::none && after.kind == TokenKind::lbrace);
+      if (!own_entry) {
+        next();
+        for (int i = 1; i < spec.arity && is_value_start(peek(), &schema); ++i) skip_one();
+        if (spec.block == BlockRule::required && peek().kind == TokenKind::lbrace) skip_balanced();
+      }
+      return e;
     }
     if (int(e.values.size()) < spec.arity) {
       bool block_instead = spec.block == BlockRule::instead;
