@@ -76,6 +76,10 @@ class Lexer {
       skip_space_and_comments();
       if (m_pos >= m_text.size()) break;
       Token t;
+      if (after_include(out) && lex_unquoted_path(t)) {
+        out.push_back(std::move(t));
+        continue;
+      }
       if (lex_token(t)) out.push_back(std::move(t));
     }
     Token eof;
@@ -127,6 +131,42 @@ class Lexer {
         break;
       }
     }
+  }
+
+  // True when the last token is an `include` that starts its line and the lexer is still on
+  // that line: where a path is due.
+  bool after_include(const std::vector<Token>& out) const {
+    if (out.empty()) return false;
+    const Token& inc = out.back();
+    if (inc.kind != TokenKind::identifier || inc.text != "include" || inc.loc.line != m_line)
+      return false;
+    return out.size() == 1 || out[out.size() - 2].loc.line != inc.loc.line;
+  }
+
+  // `include common/lights.glint`: a path written without quotes, up to the next space, is
+  // one identifier token, so that the parser reports it once (with a hint to quote it)
+  // instead of the lexer reporting its '/' and '.'. False (nothing consumed) for a string or
+  // a run that lexes as one ordinary token anyway.
+  bool lex_unquoted_path(Token& t) {
+    const size_t start = m_pos;
+    size_t p = start;
+    bool path_char = false;
+    while (p < m_text.size()) {
+      const char c = m_text[p];
+      if (c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == '"' || c == '{' || c == '}' ||
+          c == '[' || c == ']')
+        break;
+      path_char = path_char || c == '/' || c == '.' || c == '\\';
+      ++p;
+    }
+    if (!path_char || m_text[start] == '$' || m_text.substr(start, 2) == "//" ||
+        m_text.substr(start, 2) == "/*")
+      return false;
+    t.kind = TokenKind::identifier;
+    t.text = std::string(m_text.substr(start, p - start));
+    t.loc = loc_at(start, p - start);
+    m_pos = p;
+    return true;
   }
 
   // Lexes one token at m_pos; returns false (after reporting) when the bytes there are not one.

@@ -540,10 +540,17 @@ class FileParser {
     const Token& key = next();
     FileLoc include_loc = key.loc;
     if (peek().kind != TokenKind::string) {
-      m_diags.error(
-          peek().loc,
-          fmt::format("include expects a file name in quotes, found {}", describe(peek())),
-          "usage: include \"PATH\"");
+      // `include common/lights.glint` (one identifier token, see the lexer) or `include x`:
+      // the path without its quotes, reported once and taken with the include.
+      const Token& bad = peek();
+      const bool unquoted = (bad.kind == TokenKind::identifier || bad.kind == TokenKind::number ||
+                             bad.kind == TokenKind::expression) &&
+                            bad.loc.line == key.loc.line && bad.loc.file == key.loc.file;
+      m_diags.error(bad.loc,
+                    fmt::format("include expects a file name in quotes, found {}", describe(bad)),
+                    unquoted ? fmt::format("paths are strings: write include \"{}\"", bad.text)
+                             : std::string("usage: include \"PATH\""));
+      if (unquoted) next();
       skip_entry_rest(root_schema());
       return;
     }
