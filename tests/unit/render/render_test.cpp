@@ -103,6 +103,46 @@ object wall { plane 8  rotate 90deg [1 0 0]  scale 3  shading SHADING
   }
 }
 
+TEST(Render, SpotExponentAbove128IsCosToTheExponent) {
+  // GL stops the spot exponent at 128; glint computes any (pow_poly in the batch kernel).
+  // Flat shading lights each triangle at its last vertex V, so the inputs are exact: the
+  // spot at eye (0, 0, -4) above the wall at eye z = -5, V = (r, 0) or (0, r) with r a
+  // short binary fraction, so d = (-V, 1) and d² = 1 + r² are exact and the float cosine to
+  // the axis (0, 0, -1) is c = 1 / sqrt(d²), which is also n.L (face normal +z). Diffuse 1,
+  // nothing else: the pixel is c^exponent · c, evaluated here in double from that float c.
+  // 64 px over 2 units: pixel (i, j) is centred at x = (i + 0.5)/32 - 1, y = 1 - (j + 0.5)/32.
+  for (auto [exponent, r] : {std::pair{200.0, 0.0625f}, std::pair{200.0, 0.125f},
+                             std::pair{1000.0, 0.03125f}, std::pair{1000.0, 0.046875f}}) {
+    // A wedge to the right of (r, 0) and one above (0, r), each ending at V (provoking).
+    const std::string v = std::to_string(r);
+    const std::string text =
+        "glint 1\n"
+        "image  { size 64 64  background [0 0 0] }\n"
+        "camera { projection orthographic  height 2  position [0 0 5]  look_at [0 0 0] }\n"
+        "ambient [0 0 0]\n"
+        "light s spot { position [0 0 1]  direction [0 0 -1]  cutoff 30deg  specular 0  "
+        "exponent " +
+        std::to_string(int(exponent)) +
+        " }\n"
+        "object w { shading flat\n"
+        "  material { ambient [0 0 0]  diffuse [1 1 1]  specular [0 0 0] }\n"
+        "  mesh { positions [[0.75 -0.25 0] [0.75 0.25 0] [" +
+        v + " 0 0]  [0.25 0.75 0] [-0.25 0.75 0] [0 " + v + " 0]]  indices [0 1 2  3 4 5] } }\n";
+    const Scene sc = scene_from(text);
+    ASSERT_EQ(sc.lights.at(0).exponent, float(exponent));
+    const FloatImage im = render(sc, {}).image;
+    const float dd = 1.0f + r * r;
+    const float c = 1.0f / std::sqrt(dd);
+    const double want = std::pow(double(c), exponent) * double(c);
+    // (0.6875, -0.015625): inside the right wedge; (0.015625, 0.6875): inside the upper one.
+    for (auto [i, j] : {std::pair{53, 32}, std::pair{32, 10}}) {
+      EXPECT_NEAR(im.pixel(i, j)[0], want, 1e-6) << exponent << " r " << r << " " << i << "," << j;
+      EXPECT_NEAR(im.pixel(i, j)[1], want, 1e-6) << exponent << " r " << r;
+    }
+    EXPECT_GT(want, 0.2);  // a value that the exponent shapes, not an underflow
+  }
+}
+
 TEST(Render, ReusedBuffersGiveTheSameImage) {
   // Frame after frame into one result: other sizes and sample counts in between, and a
   // result whose visible frame is still held elsewhere (it must not be overwritten).
