@@ -228,6 +228,14 @@ class FileParser {
     }
   }
 
+  // True for keys whose first value is a name (`material NAME`, `light NAME TYPE`), as their
+  // usage in the schema says.
+  static bool takes_name(const KeySpec& spec) {
+    return spec.arity > 0 && spec.usage.size() > spec.key.size() &&
+           spec.usage.substr(0, spec.key.size()) == spec.key &&
+           spec.usage.substr(spec.key.size()).starts_with(" NAME");
+  }
+
   // True when the next token is an identifier on the current entry's line that is a key of
   // `schema`, where a value was due: a name written without quotes that is also a key.
   bool is_key_as_name(const BlockSchema& schema) const {
@@ -252,7 +260,7 @@ class FileParser {
     while (int(e.values.size()) < spec.arity && is_value_start(peek(), &schema)) {
       e.values.push_back(parse_value(depth, spec.name_list));
     }
-    if (e.values.empty() && spec.arity > 0 && is_key_as_name(schema)) {
+    if (e.values.empty() && takes_name(spec) && is_key_as_name(schema)) {
       // `material cube`: the name is also a key of this block, so the parser saw the value
       // end there and `cube` start the next entry.
       const Token& word = peek();

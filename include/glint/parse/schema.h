@@ -23,7 +23,8 @@ struct KeySpec {
   int arity = 0;  // values after the key
   BlockRule block = BlockRule::none;
   const BlockSchema* child = nullptr;  // the block's schema when `block` is not none
-  std::string_view usage;              // shown in hints: `size WIDTH HEIGHT`
+  std::string_view usage;              // shown in hints: `size WIDTH HEIGHT`; `KEY NAME ...`
+                                       // when its first value is a name (parser's hints)
   bool repeatable = false;             // transforms may appear several times
   bool name_list = false;              // its vector holds names: `lights [key "fill"]`
 };
