@@ -27,6 +27,14 @@ std::string a_block(std::string_view name) {
 
 // Keeps hints short: the list of keys is shown only when no close match exists.
 std::string key_hint(const std::string& word, const BlockSchema& schema) {
+  // GL's names first: "did you mean" would offer `shininess` for GL_SHININESS but nothing
+  // for spot_cutoff.
+  if (const GlKeyName* gl = gl_key_name(word)) {
+    std::string hint = fmt::format("glint's key for OpenGL's {} is \"{}\"", gl->gl, gl->key);
+    if (!schema.find(gl->key)) hint += fmt::format(", in {}", gl->home);
+    if (!gl->note.empty()) hint += fmt::format(": {}", gl->note);
+    return hint;
+  }
   std::string best = suggest(word, schema.key_names());
   if (!best.empty()) return fmt::format("did you mean \"{}\"?", best);
   std::string all;
@@ -220,6 +228,21 @@ class FileParser {
     }
   }
 
+  // True for keys whose first value is a name (`material NAME`, `light NAME TYPE`), as their
+  // usage in the schema says.
+  static bool takes_name(const KeySpec& spec) {
+    return spec.arity > 0 && spec.usage.size() > spec.key.size() &&
+           spec.usage.substr(0, spec.key.size()) == spec.key &&
+           spec.usage.substr(spec.key.size()).starts_with(" NAME");
+  }
+
+  // True when the next token is an identifier on the current entry's line that is a key of
+  // `schema`, where a value was due: a name written without quotes that is also a key.
+  bool is_key_as_name(const BlockSchema& schema) const {
+    const Token& t = peek();
+    return t.kind == TokenKind::identifier && schema.find(t.text) && !first_on_line(m_pos);
+  }
+
   bool first_on_line(size_t index) const {
     return index == 0 || m_tokens[index - 1].loc.line != m_tokens[index].loc.line ||
            m_tokens[index - 1].loc.file != m_tokens[index].loc.file;
@@ -236,6 +259,34 @@ class FileParser {
     }
     while (int(e.values.size()) < spec.arity && is_value_start(peek(), &schema)) {
       e.values.push_back(parse_value(depth, spec.name_list));
+    }
+    if (e.values.empty() && takes_name(spec) && is_key_as_name(schema)) {
+      // `material cube`: the name is also a key of this block, so the parser saw the value
+      // end there and `cube` start the next entry.
+      const Token& word = peek();
+      m_diags.error(
+          word.loc,
+          fmt::format("\"{}\" expects a value, found \"{}\", which is {}", e.key, word.text,
+                      schema.name == "top level" ? std::string("a top-level key")
+                                                 : fmt::format("a key of {} blocks", schema.name)),
+          fmt::format("a name that is also a key must be quoted: write {} \"{}\"", e.key,
+                      word.text));
+      e.malformed = true;
+      // Taken as the unquoted name with the rest of its entry, unless it starts an entry of
+      // its own (`material cube 2` in an object: `cube 2`).
+      const KeySpec& as_key = *schema.find(word.text);
+      const Token& after = m_tokens[m_pos + 1];
+      const bool named_block = spec.block == BlockRule::required && after.kind == TokenKind::lbrace;
+      const bool own_entry =
+          !named_block &&
+          (as_key.arity > 0 ? is_value_start(after, &schema)
+                            : as_key.block != BlockRule::none && after.kind == TokenKind::lbrace);
+      if (!own_entry) {
+        next();
+        for (int i = 1; i < spec.arity && is_value_start(peek(), &schema); ++i) skip_one();
+        if (spec.block == BlockRule::required && peek().kind == TokenKind::lbrace) skip_balanced();
+      }
+      return e;
     }
     if (int(e.values.size()) < spec.arity) {
       bool block_instead = spec.block == BlockRule::instead;
@@ -497,10 +548,17 @@ class FileParser {
     const Token& key = next();
     FileLoc include_loc = key.loc;
     if (peek().kind != TokenKind::string) {
-      m_diags.error(
-          peek().loc,
-          fmt::format("include expects a file name in quotes, found {}", describe(peek())),
-          "usage: include \"PATH\"");
+      // `include common/lights.glint` (one identifier token, see the lexer) or `include x`:
+      // the path without its quotes, reported once and taken with the include.
+      const Token& bad = peek();
+      const bool unquoted = (bad.kind == TokenKind::identifier || bad.kind == TokenKind::number ||
+                             bad.kind == TokenKind::expression) &&
+                            bad.loc.line == key.loc.line && bad.loc.file == key.loc.file;
+      m_diags.error(bad.loc,
+                    fmt::format("include expects a file name in quotes, found {}", describe(bad)),
+                    unquoted ? fmt::format("paths are strings: write include \"{}\"", bad.text)
+                             : std::string("usage: include \"PATH\""));
+      if (unquoted) next();
       skip_entry_rest(root_schema());
       return;
     }
@@ -617,7 +675,7 @@ class FileParser {
       if (t.kind == TokenKind::eof || t.kind == TokenKind::rbrace) return;
       if (t.kind == TokenKind::identifier &&
           (schema.find(t.text) || (m_pos > start && first_on_line(m_pos)) ||
-           !suggest(t.text, schema.key_names()).empty())) {
+           !suggest(t.text, schema.key_names()).empty() || gl_key_name(t.text))) {
         return;
       }
       skip_one();
