@@ -58,8 +58,9 @@ bool is_operator(char c) {
 
 class Lexer {
  public:
-  Lexer(uint32_t file, std::string_view text, Diagnostics& diags, size_t begin)
-      : m_file(file), m_text(text), m_diags(diags), m_pos(begin) {
+  Lexer(uint32_t file, std::string_view text, Diagnostics& diags, size_t begin,
+        std::vector<Comment>* comments)
+      : m_file(file), m_text(text), m_diags(diags), m_pos(begin), m_comments(comments) {
     // Line and column of `begin` (overrides start after `NAME=`).
     for (size_t i = 0; i < begin && i < text.size(); ++i) {
       if (text[i] == '\n') {
@@ -76,7 +77,10 @@ class Lexer {
       skip_space_and_comments();
       if (m_pos >= m_text.size()) break;
       Token t;
-      if (lex_token(t)) out.push_back(std::move(t));
+      if (lex_token(t)) {
+        m_token_line = t.loc.line;
+        out.push_back(std::move(t));
+      }
     }
     Token eof;
     eof.kind = TokenKind::eof;
@@ -106,8 +110,12 @@ class Lexer {
         newline(m_pos);
         ++m_pos;
       } else if (c == '/' && m_pos + 1 < m_text.size() && m_text[m_pos + 1] == '/') {
+        const size_t start = m_pos;
+        const FileLoc start_loc = loc_at(m_pos, 2);
         while (m_pos < m_text.size() && m_text[m_pos] != '\n') ++m_pos;
+        keep_comment(start, start_loc);
       } else if (c == '/' && m_pos + 1 < m_text.size() && m_text[m_pos + 1] == '*') {
+        const size_t start_offset = m_pos;
         FileLoc start = loc_at(m_pos, 2);
         m_pos += 2;
         bool closed = false;
@@ -123,10 +131,27 @@ class Lexer {
         if (!closed) {
           m_diags.error(start, "unterminated comment", "add */ to close the comment started here");
         }
+        keep_comment(start_offset, start);
       } else {
         break;
       }
     }
+  }
+
+  // The comment from `start` to m_pos, when comments are collected.
+  void keep_comment(size_t start, FileLoc start_loc) {
+    if (!m_comments) return;
+    std::string_view text = m_text.substr(start, m_pos - start);
+    if (text.starts_with("//")) {
+      while (!text.empty() && (text.back() == ' ' || text.back() == '\t' || text.back() == '\r'))
+        text.remove_suffix(1);
+    }
+    start_loc.length = uint32_t(std::max<size_t>(
+        std::min(text.size(),
+                 text.find('\n') == std::string_view::npos ? text.size() : text.find('\n')),
+        1));
+    m_comments->push_back(
+        Comment{start_loc, start, std::string(text), m_line, m_token_line == start_loc.line});
   }
 
   // Lexes one token at m_pos; returns false (after reporting) when the bytes there are not one.
@@ -455,14 +480,16 @@ class Lexer {
   std::string_view m_text;
   Diagnostics& m_diags;
   size_t m_pos;
+  std::vector<Comment>* m_comments;
   uint32_t m_line = 1;
   size_t m_line_start = 0;
+  uint32_t m_token_line = 0;  // the line of the last token (0: none yet)
 };
 
 }  // namespace
 
 std::vector<Token> lex(uint32_t file, const SourceManager& sources, Diagnostics& diags,
-                       size_t begin) {
+                       size_t begin, std::vector<Comment>* comments) {
   std::string_view text = sources.text(file);
   if (text.size() > kMaxSourceBytes) {
     diags.error(FileLoc{file, 1, 1, 1},
@@ -473,7 +500,7 @@ std::vector<Token> lex(uint32_t file, const SourceManager& sources, Diagnostics&
     eof.loc = FileLoc{file, 1, 1, 1};
     return {eof};
   }
-  return Lexer(file, text, diags, begin).run();
+  return Lexer(file, text, diags, begin, comments).run();
 }
 
 }  // namespace glint::parse

@@ -200,6 +200,11 @@ class FileParser {
       if (top && t.text == "param") {
         entry = parse_param();
       } else if (top && t.text == "include") {
+        if (m_options && !m_options->expand_includes) {
+          ast::Entry inc = parse_include_entry();
+          if (!inc.malformed) block.entries.push_back(std::move(inc));
+          continue;
+        }
         parse_include(block, seen);
         continue;
       } else if (t.text == "repeat") {
@@ -231,12 +236,14 @@ class FileParser {
     e.key = key.text;
     e.loc = key.loc;
     if (spec.block == BlockRule::instead && peek().kind == TokenKind::lbrace) {
+      e.last_loc = e.loc;
       e.block = parse_block(*spec.child, depth, e.malformed);
       return e;
     }
     while (int(e.values.size()) < spec.arity && is_value_start(peek(), &schema)) {
       e.values.push_back(parse_value(depth, spec.name_list));
     }
+    e.last_loc = m_tokens[m_pos - 1].loc;
     if (int(e.values.size()) < spec.arity) {
       bool block_instead = spec.block == BlockRule::instead;
       std::string expects = spec.arity == 1
@@ -438,6 +445,7 @@ class FileParser {
       return e;
     }
     e.values.push_back(parse_value(0));
+    e.last_loc = m_tokens[m_pos - 1].loc;
     if (is_value_start(peek(), &root_schema())) {
       m_diags.error(peek().loc, "too many values for \"param\" (it takes 1)",
                     "write vectors in brackets: param NAME = [1 2 3]");
@@ -489,7 +497,34 @@ class FileParser {
       return fail(
           fmt::format("expected '{{' after the range of repeat, found {}", describe(peek())));
     }
+    e.last_loc = m_tokens[m_pos - 1].loc;
     e.block = parse_block(*spec.child, depth, e.malformed);
+    return e;
+  }
+
+  // `include "PATH"` kept as an entry, the file not read (ParseOptions::expand_includes).
+  ast::Entry parse_include_entry() {
+    ast::Entry e;
+    const Token& key = next();
+    e.key = key.text;
+    e.loc = key.loc;
+    if (peek().kind != TokenKind::string) {
+      m_diags.error(
+          peek().loc,
+          fmt::format("include expects a file name in quotes, found {}", describe(peek())),
+          "usage: include \"PATH\"");
+      e.malformed = true;
+      skip_entry_rest(root_schema());
+      return e;
+    }
+    e.values.push_back(parse_value(0));
+    e.last_loc = e.values.back().loc;
+    if (is_value_start(peek(), &root_schema())) {
+      m_diags.error(peek().loc, "too many values for \"include\" (it takes 1)",
+                    "usage: include \"PATH\"");
+      e.malformed = true;
+      skip_entry_rest(root_schema());
+    }
     return e;
   }
 

@@ -35,10 +35,12 @@ struct Value {
 
 struct Block;
 
-// `key value value ... { block }`; at top level also `param name = value`.
+// `key value value ... { block }`; at top level also `param name = value`, and `include
+// "PATH"` (values[0] the path) when the parser was asked not to expand includes.
 struct Entry {
   std::string key;
-  FileLoc loc = kNoLoc;  // of the key
+  FileLoc loc = kNoLoc;       // of the key
+  FileLoc last_loc = kNoLoc;  // of its last token before the block (for `glint format`)
   std::vector<Value> values;
   std::unique_ptr<Block> block;  // null when the entry has no `{ ... }`
   // The parser reported an error in this entry (wrong arity, missing block). The builder

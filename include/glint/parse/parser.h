@@ -26,6 +26,9 @@ struct ParseOptions {
   // Folders searched, in order, for an `include "PATH"` with a relative PATH that is not in
   // the including file's folder (the CLI's -I DIR and GLINT_PATH).
   std::vector<std::string> include_dirs;
+  // False: an `include "PATH"` stays an entry of the document (key "include", values[0]
+  // the path) and the file is not read (`glint format` prints the file as written).
+  bool expand_includes = true;
 };
 
 // Parses file `file` (already in `sources`) and every file it includes (loaded into
