@@ -30,19 +30,33 @@ std::optional<Scene> parse_and_build(uint32_t file, const LoadOptions& options,
   return build(doc, options, sources, diags);
 }
 
+std::optional<uint32_t> load_file(const std::string& path, const LoadOptions& options,
+                                  SourceManager& sources, Diagnostics& diags) {
+  set_source_budget(options, sources);
+  std::string error;
+  std::optional<uint32_t> file = sources.load(path, kNoLoc, parse::kMaxSourceBytes, error);
+  if (!file) diags.error(kNoLoc, fmt::format("cannot read scene file \"{}\": {}", path, error));
+  return file;
+}
+
 }  // namespace
 
 std::optional<Scene> load_scene(const std::string& path, const LoadOptions& options,
                                 SourceManager& sources, Diagnostics& diags) {
   if (is_gltf_path(path)) return load_gltf_scene(path, options, diags);
-  set_source_budget(options, sources);
-  std::string error;
-  std::optional<uint32_t> file = sources.load(path, kNoLoc, parse::kMaxSourceBytes, error);
-  if (!file) {
-    diags.error(kNoLoc, fmt::format("cannot read scene file \"{}\": {}", path, error));
-    return std::nullopt;
-  }
+  std::optional<uint32_t> file = load_file(path, options, sources, diags);
+  if (!file) return std::nullopt;
   return parse_and_build(*file, options, sources, diags);
+}
+
+std::optional<ast::Document> parse_scene(const std::string& path, const LoadOptions& options,
+                                         SourceManager& sources, Diagnostics& diags) {
+  std::optional<uint32_t> file = load_file(path, options, sources, diags);
+  if (!file) return std::nullopt;
+  ast::Document doc =
+      parse::parse_document(*file, sources, diags, parse::ParseOptions{options.include_dirs});
+  if (diags.has_errors()) return std::nullopt;
+  return doc;
 }
 
 std::optional<Scene> load_scene_text(const std::string& name, std::string text,

@@ -7,6 +7,7 @@
 
 #include "glint/core/diagnostic.h"
 #include "glint/core/source_manager.h"
+#include "glint/parse/ast.h"
 #include "glint/scene/build.h"
 #include "glint/scene/scene.h"
 
@@ -17,6 +18,12 @@ namespace glint::scene {
 // load_gltf_scene instead.
 std::optional<Scene> load_scene(const std::string& path, const LoadOptions& options,
                                 SourceManager& sources, Diagnostics& diags);
+
+// The first half of load_scene: reads and parses `path` with its includes (under the
+// budgets of `options`). nullopt when `diags` has errors. For `glint expand`, which builds
+// the document and then writes it out.
+std::optional<ast::Document> parse_scene(const std::string& path, const LoadOptions& options,
+                                         SourceManager& sources, Diagnostics& diags);
 
 // The same for text that is not on disk (tests, generated scenes). Includes resolve relative
 // to the directory part of `name`.
