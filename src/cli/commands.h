@@ -85,11 +85,28 @@ struct ServeArgs {
   int threads = 0;
 };
 
+// `glint format SCENE... [--check | -i]` (format_command.cpp).
+struct FormatArgs {
+  std::vector<std::string> scenes;
+  bool check = false;     // exit 1, naming each file, when one is not in canonical layout
+  bool in_place = false;  // -i: rewrite each file that is not (atomically)
+};
+
+// `glint expand SCENE [--set NAME=VALUE]... [-I DIR]...` (expand_command.cpp).
+struct ExpandArgs {
+  std::string scene;
+  std::vector<std::string> sets;
+  std::vector<std::string> include_dirs;  // -I
+  scene::LoadOptions limits;              // --max-*
+};
+
 int run_render(const RenderArgs& args);
 int run_batch(const BatchArgs& args);
 int run_sweep(const SweepArgs& args);  // sweep_command.cpp
 int run_check(const CheckArgs& args);
 int run_deps(const DepsArgs& args);
 int run_serve(const ServeArgs& args);
+int run_format(const FormatArgs& args);
+int run_expand(const ExpandArgs& args);
 
 }  // namespace glint::cli

@@ -96,12 +96,15 @@ std::vector<std::string> include_path(const std::vector<std::string>& flags) {
 }
 
 void print_diagnostics(const batch::JobResult& result) {
+  print_diagnostics(result.diagnostics, result.sources);
+}
+
+void print_diagnostics(const Diagnostics& all, const SourceManager& sources) {
   std::string text;
-  for (const Diagnostic& d : result.diagnostics.items()) {
+  for (const Diagnostic& d : all.items()) {
     if (d.loc.file == FileLoc::kNoFile) text += "glint: ";
-    text += format_diagnostic(d, result.sources);
+    text += format_diagnostic(d, sources);
   }
-  const Diagnostics& all = result.diagnostics;
   size_t kept = 0;
   for (const Diagnostic& d : all.items()) kept += d.severity == Severity::error;
   if (all.error_count() > kept) {

@@ -35,6 +35,8 @@ std::vector<std::string> include_path(const std::vector<std::string>& flags);
 // Prints every diagnostic of `result` to stderr, like a compiler; one without a file is
 // prefixed "glint: ".
 void print_diagnostics(const batch::JobResult& result);
+// The same for diagnostics outside a job (format, expand).
+void print_diagnostics(const Diagnostics& diags, const SourceManager& sources);
 
 // 0 ok, 1 runtime or I/O failure, 2 scene or usage error.
 int exit_code(batch::JobStatus status);

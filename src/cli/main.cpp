@@ -212,6 +212,29 @@ int main(int argc, char** argv) {
       ->needs(serve->add_option("--view", sv.view, "OCIO view"));
   serve->add_option("--threads", sv.threads, "Render threads")->check(CLI::Range(1, 1024));
 
+  FormatArgs fa;
+  CLI::App* format =
+      app.add_subcommand("format", "Print a scene in canonical layout, comments kept");
+  format->add_option("scenes", fa.scenes, "Scene files (one, unless --check or -i)")->required();
+  auto* fcheck = format->add_flag(
+      "--check", fa.check,
+      "Print nothing but the names of files not in canonical layout; exit 1 if any");
+  format->add_flag("-i,--in-place", fa.in_place, "Rewrite the files in canonical layout")
+      ->excludes(fcheck);
+
+  ExpandArgs ea;
+  CLI::App* expand = app.add_subcommand(
+      "expand", "Print a scene with includes, params, expressions and repeats written out");
+  expand->add_option("scene", ea.scene, "Scene file")->required();
+  one_per_use(
+      expand->add_option("--set", ea.sets, "Override a scene parameter: NAME=VALUE (may repeat)"))
+      ->type_name("NAME=VALUE");
+  one_per_use(expand->add_option("-I,--include-dir", ea.include_dirs,
+                                 "Search DIR for includes after the including file's folder (may "
+                                 "repeat; then $GLINT_PATH)"))
+      ->type_name("DIR");
+  add_limit_flags(expand, ea.limits);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -236,6 +259,8 @@ int main(int argc, char** argv) {
       return *render ? run_render(r) : *batch ? run_batch(b) : run_sweep(s);
     }
     if (*deps) return run_deps(d);
+    if (*format) return run_format(fa);
+    if (*expand) return run_expand(ea);
     if (*serve) return run_serve(sv);
     c.verbosity = *cq ? Verbosity::quiet : Verbosity::normal;
     return run_check(c);

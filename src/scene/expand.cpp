@@ -117,7 +117,10 @@ class Expander {
       Value copy = v;
       if (m_params.substitute(copy)) v = std::move(copy);
     }
-    if ((e.key == "gltf" && out.values.size() == 2) || e.key == "image") {
+    // `gltf NAME "PATH"`, and a heightfield's `image "PATH"` (the top-level `image` is a
+    // block without values).
+    if ((e.key == "gltf" && out.values.size() == 2) ||
+        (e.key == "image" && out.values.size() == 1)) {
       rebase_path(out.values.back());
     }
     if (e.block) {
