@@ -274,6 +274,25 @@ TEST(ExpandCli, ASceneErrorIsReportedAsCheckReportsIt) {
   EXPECT_EQ(run_glint(d, "expand bad.glint --set nope").code, 2);
 }
 
+// A path spelled in an included file is relative to that file; written out in the main file
+// it is made relative to the main file's folder.
+TEST(ExpandCli, PathsOfIncludedFilesAreRebased) {
+  const fs::path d = scratch("expand_paths");
+  fs::create_directories(d / "inc" / "models");
+  fs::copy_file(kRoot / "tests/data/gltf/Box/Box.glb", d / "inc" / "models" / "box.glb");
+  write_file(d / "inc" / "model.glint", "glint 1\ngltf box \"models/box.glb\" { scale 2 }\n");
+  write_file(d / "scene.glint",
+             "glint 1\nimage { size 24 16 }\ncamera { position [2 2 3]  look_at [0 0 0] }\n"
+             "light key directional { direction [-1 -1 -1] }\ninclude \"inc/model.glint\"\n");
+  const test::GlintRun r = run_glint(d, "expand scene.glint");
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("gltf box \"inc/models/box.glb\" {\n  scale 2\n}\n"), std::string::npos)
+      << r.out;
+  write_file(d / "expanded.glint", r.out);
+  EXPECT_TRUE(render_pixels(d, "scene.glint", "a.exr") ==
+              render_pixels(d, "expanded.glint", "b.exr"));
+}
+
 // Examples with includes, params, arithmetic, repeat and light linking: the expansion renders
 // the same pixels.
 TEST(ExpandCli, ExpandedScenesRenderTheSame) {
