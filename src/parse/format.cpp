@@ -69,6 +69,13 @@ bool plain_integer(std::string_view text) {
   return !text.empty() && text.find_first_not_of("-0123456789") == std::string_view::npos;
 }
 
+// An expression with a `(` left open (an error the builder reports) runs to the end of its
+// line: whatever follows it must go on the next line, as it did in the source.
+bool open_expression(const ast::Value& v) {
+  return v.kind == ast::ValueKind::expression && std::count(v.text.begin(), v.text.end(), '(') >
+                                                     std::count(v.text.begin(), v.text.end(), ')');
+}
+
 // Lines of `text` (1-based) that hold only blanks.
 std::vector<bool> blank_lines(std::string_view text) {
   std::vector<bool> blank{false};  // line 0 does not exist
@@ -97,7 +104,7 @@ class Writer {
   }
 
   void entry(const ast::Entry& e, int indent) {
-    std::string text = header(e);
+    std::string text = header(e, indent);
     if (!e.block) {
       item(indent, text, e.loc, e.last_loc);
       return;
@@ -123,7 +130,7 @@ class Writer {
   }
 
  private:
-  static std::string header(const ast::Entry& e) {
+  static std::string header(const ast::Entry& e, int indent) {
     std::string text = e.key;
     if (e.key == "param" && e.values.size() == 2) {
       text += ' ';
@@ -142,9 +149,14 @@ class Writer {
       text += write_value(e.values[2]);
       return text;
     }
-    for (const ast::Value& v : e.values) {
-      text += ' ';
-      text += write_value(v);
+    for (size_t i = 0; i < e.values.size(); ++i) {
+      if (i > 0 && open_expression(e.values[i - 1])) {
+        text += '\n';
+        text.append(size_t(2 * (indent + 1)), ' ');
+      } else {
+        text += ' ';
+      }
+      text += write_value(e.values[i]);
     }
     return text;
   }
@@ -237,10 +249,11 @@ std::string write_value(const ast::Value& v) {
       return v.text + std::string(unit_suffix(v.unit));
     case ast::ValueKind::vector: {
       std::string text = "[";
-      for (const ast::Value& e : v.elements) {
-        if (text.size() > 1) text += ' ';
-        text += write_value(e);
+      for (size_t i = 0; i < v.elements.size(); ++i) {
+        if (i > 0) text += open_expression(v.elements[i - 1]) ? '\n' : ' ';
+        text += write_value(v.elements[i]);
       }
+      if (!v.elements.empty() && open_expression(v.elements.back())) text += '\n';
       return text + "]";
     }
   }

@@ -199,6 +199,22 @@ TEST(Format, RepeatRangeAfterANonIntegerKeepsItsSpaces) {
             "}\n");
 }
 
+TEST(Format, AnUnclosedExpressionKeepsTheLineBreakThatEndsIt) {
+  // `(64 + 1` runs to the end of its line (the builder reports it): joining `48` onto that
+  // line would make it part of the expression.
+  const std::string once =
+      format_text("glint 1\nimage { size (64 + 1\n 48 }\nambient [(1 + 2\n3 4]\n");
+  EXPECT_EQ(once,
+            "glint 1\n"
+            "image {\n"
+            "  size (64 + 1\n"
+            "    48\n"
+            "}\n"
+            "ambient [(1 + 2\n"
+            "3 4]\n");
+  EXPECT_EQ(format_text(once), once);
+}
+
 TEST(Lexer, CollectsCommentsWithoutChangingTheTokens) {
   SourceManager sm;
   const uint32_t f = sm.add("t", "glint 1 // v  \n/* a\n b */ image { }\n");
