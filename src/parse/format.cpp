@@ -16,6 +16,9 @@ namespace glint::parse {
 
 namespace {
 
+// Characters of one number: fixed notation of the largest double is 309 digits and a sign.
+constexpr size_t kMaxNumberChars = 400;
+
 // Where something starts in the file being formatted, in reading order.
 struct Pos {
   uint32_t line = 0;
@@ -223,8 +226,7 @@ class Writer {
 }  // namespace
 
 std::string number_text(double x, bool integer, ast::Unit unit) {
-  // Fixed notation of the largest double: 309 digits and a sign.
-  std::array<char, 400> buf{};
+  std::array<char, kMaxNumberChars> buf{};
   const auto r =
       integer ? std::to_chars(buf.data(), buf.data() + buf.size(), x, std::chars_format::fixed)
               : std::to_chars(buf.data(), buf.data() + buf.size(), x);
