@@ -5,6 +5,7 @@
 #include "glint/io/image_writer.h"
 #include "glint/parse/format.h"
 #include "glint/parse/lexer.h"
+#include "glint/scene/load.h"
 
 namespace glint::cli {
 
@@ -25,6 +26,9 @@ int run_format(const FormatArgs& args) {
     std::optional<std::string> text;
     if (!file) {
       diags.error(kNoLoc, "cannot read scene file \"" + path + "\": " + error);
+    } else if (scene::is_gltf_path(path)) {
+      // Lexed, a model gives one error per binary byte.
+      diags.error(kNoLoc, "\"" + path + "\" is a glTF file, not a glint scene");
     } else {
       text = parse::format_source(*file, sources, diags);
     }

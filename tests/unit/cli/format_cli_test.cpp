@@ -123,6 +123,17 @@ TEST(FormatCli, UsageErrorsExitTwo) {
             "glint: error: format prints one scene, and 2 were given\n"
             "hint: use --check or -i for several files\n");
   EXPECT_EQ(run_glint(d, "format --check -i a.glint").code, 2);
+  r = run_glint(kRoot, "format tests/data/gltf/Box/Box.glb");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(r.err,
+            "glint: error: \"tests/data/gltf/Box/Box.glb\" is a glTF file, not a glint scene\n");
+  r = run_glint(kRoot, "expand tests/data/gltf/Box/Box.glb");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(r.err.rfind("glint: error: \"tests/data/gltf/Box/Box.glb\" is a glTF file, not a "
+                        "glint scene\n",
+                        0),
+            0u)
+      << r.err;
   r = run_glint(d, "format missing.glint");
   EXPECT_EQ(r.code, 2);
   EXPECT_EQ(r.err.rfind("glint: error: cannot read scene file \"missing.glint\"", 0), 0u) << r.err;
