@@ -113,8 +113,12 @@ class Writer {
       return;
     }
     const ast::Block& b = *e.block;
-    const bool comments_inside =
-        m_next < m_comments.size() && pos(m_comments[m_next].loc) < pos(b.close_loc);
+    // Comments before the entry are not inside it: they are written before it.
+    bool comments_inside = false;
+    for (size_t i = m_next; i < m_comments.size() && pos(m_comments[i].loc) < pos(b.close_loc);
+         ++i) {
+      comments_inside = comments_inside || !(pos(m_comments[i].loc) < pos(b.open_loc));
+    }
     if (b.entries.empty() && (!comments_inside || !b.close_loc.valid())) {
       item(indent, text + " {}", e.loc, b.close_loc.valid() ? b.close_loc : e.last_loc);
       return;

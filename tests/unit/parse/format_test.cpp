@@ -149,6 +149,21 @@ TEST(Format, CommentsStayOnTheirLineOrAtTheEndOfTheirLine) {
             "// trailing file comment\n");
 }
 
+TEST(Format, AnEmptyBlockIsOneLineUnlessACommentIsInside) {
+  EXPECT_EQ(format_text("glint 1\n// about the lines\nlines {\n}\nobject o { cube 1  material { "
+                        "back { // none yet\n } } }\n"),
+            "glint 1\n"
+            "// about the lines\n"
+            "lines {}\n"
+            "object o {\n"
+            "  cube 1\n"
+            "  material {\n"
+            "    back { // none yet\n"
+            "    }\n"
+            "  }\n"
+            "}\n");
+}
+
 TEST(Format, AtMostOneBlankLineBetweenEntriesNoneInsideBlockEdges) {
   EXPECT_EQ(format_text("glint 1\n\n\n"
                         "param a = 1\n"
