@@ -9,16 +9,34 @@ namespace glint::batch {
 
 namespace fs = std::filesystem;
 
+RequestedOutput split_bit_depth(const std::string& arg) {
+  RequestedOutput r;
+  r.path = arg;
+  const size_t colon = arg.rfind(':');
+  if (colon == std::string::npos || colon == 0) return r;
+  const std::string bits = arg.substr(colon + 1);
+  if (bits.empty() || bits.size() > 2 ||
+      bits.find_first_not_of("0123456789") != std::string::npos) {
+    return r;
+  }
+  r.path = arg.substr(0, colon);
+  r.bit_depth = std::stoi(bits);
+  return r;
+}
+
 std::vector<OutputPlan> plan_outputs(const std::string& scene_path, const OutputSettings& scene,
                                      const std::vector<RequestedOutput>& requested, int bit_depth,
                                      const ColorSettings& color, Diagnostics& diags) {
   // The names: -o as given, a directory gets the default name, no -o the output block.
-  const std::string default_name = scene.path.empty()
-                                       ? fs::path(scene_path).stem().string() + ".png"
-                                       : fs::path(scene.path).filename().string();
+  // A scene from standard input ("<stdin>", batch/job.h) is named "stdin".
+  const std::string stem =
+      scene_path == kStdinSceneName ? std::string("stdin") : fs::path(scene_path).stem().string();
+  const std::string default_name =
+      scene.path.empty() ? stem + ".png" : fs::path(scene.path).filename().string();
   struct Named {
     std::string path;
     bool from_scene;
+    int bit_depth = 0;  // the -o's own (FILE:BITS)
   };
   std::vector<Named> names;
   if (requested.empty()) {
@@ -29,13 +47,12 @@ std::vector<OutputPlan> plan_outputs(const std::string& scene_path, const Output
     }
   }
   for (const RequestedOutput& o : requested) {
-    names.push_back({o.is_directory ? (fs::path(o.path) / default_name).string() : o.path, false});
+    names.push_back(
+        {o.is_directory ? (fs::path(o.path) / default_name).string() : o.path, false, o.bit_depth});
   }
 
   const bool cli_display = !color.display.empty();
   const bool cli_colorspace = !color.colorspace.empty();
-  const int bits = bit_depth != 0 ? bit_depth : scene.bit_depth;
-  const FileLoc bits_loc = bit_depth != 0 ? kNoLoc : scene.bit_depth_loc;
   color::OutputTransform display_transform;  // PNG, TIFF, JPEG
   if (cli_display || cli_colorspace) {
     display_transform = {color.colorspace, color.display, color.view};
@@ -56,6 +73,9 @@ std::vector<OutputPlan> plan_outputs(const std::string& scene_path, const Output
                   "use .png, .exr, .tif, .tiff, .jpg or .jpeg");
       continue;
     }
+    // The -o's own depth, else --bit-depth, else the block's.
+    const int bits = n.bit_depth != 0 ? n.bit_depth : bit_depth != 0 ? bit_depth : scene.bit_depth;
+    const FileLoc bits_loc = n.bit_depth != 0 || bit_depth != 0 ? kNoLoc : scene.bit_depth_loc;
     const std::optional<io::PixelType> type = io::pixel_type_for_bits(n.path, bits);
     if (!type) {
       diags.error(bits_loc, fmt::format("cannot write {}-bit \"{}\"", bits, n.path),
@@ -64,12 +84,11 @@ std::vector<OutputPlan> plan_outputs(const std::string& scene_path, const Output
     }
     plan.type = *type;
     plan.transform = display_transform;
-    if (plan.format == io::ImageFormat::exr && !cli_display) {
-      // EXR stays scene-linear unless a colour space (or, on the command line, a display
-      // and view) is asked for explicitly.
-      plan.transform = cli_colorspace
-                           ? color::OutputTransform{color.colorspace, "", ""}
-                           : color::OutputTransform{scene.colorspace, "", "", scene.colorspace_loc};
+    if (plan.format == io::ImageFormat::exr) {
+      // EXR stays scene-linear unless a colour space is asked for explicitly; a display and
+      // view apply to the display-referred formats only, from the block or the command line
+      // alike (the command line's names replace the block's, its colour space included).
+      plan.transform = {display_transform.colorspace, "", "", display_transform.colorspace_loc};
     }
     plan.linear = plan.format == io::ImageFormat::exr && plan.transform.colorspace.empty() &&
                   plan.transform.display.empty();

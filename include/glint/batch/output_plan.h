@@ -28,7 +28,16 @@ struct ColorSettings {
 struct RequestedOutput {
   std::string path;
   bool is_directory = false;
+  int bit_depth = 0;  // this output's own (-o FILE:BITS); 0: --bit-depth, else the block's
 };
+
+// The name of a scene read from standard input (`glint render -`), in diagnostics and metadata;
+// its includes resolve against the current directory and its default image is stdin.png.
+inline constexpr const char* kStdinSceneName = "<stdin>";
+
+// `-o FILE:BITS` ("b.exr:32"): the path and the bit depth, when the text after the last ':' is
+// one or two digits; else the whole argument as the path and 0.
+RequestedOutput split_bit_depth(const std::string& arg);
 
 struct OutputPlan {
   std::string path;
@@ -45,14 +54,14 @@ struct OutputPlan {
 //   - no -o: the output block's `file` relative to the scene file's directory, else SCENE.png
 //     (the scene file's stem) in the current directory;
 //   - -o FILE as given; -o DIR/ gets the output block's file name, else SCENE.png;
-//   - bit depth: `bit_depth` (--bit-depth) if not 0, else the block's, else the format's
-//     default; a format that cannot store it is an error (at the block's bit_depth when it
-//     came from there);
+//   - bit depth: the output's own (-o FILE:BITS), else `bit_depth` (--bit-depth) if not 0,
+//     else the block's, else the format's default; a format that cannot store it is an error
+//     (at the block's bit_depth when it came from there);
 //   - an unknown extension is an error;
 //   - PNG, TIFF and JPEG get --display/--view or --colorspace, else the block's names;
 //   - EXR stays scene-linear unless a colour space is asked for (--colorspace, else the
-//     block's), or --display/--view on the command line (the block's display/view do not
-//     apply to EXR).
+//     block's unless --display/--view replace the block's names); a display and view, from
+//     the block or the command line, never apply to EXR.
 // Every error goes to `diags` (no location for command-line input); the plans of the valid
 // outputs are returned either way, in -o order.
 std::vector<OutputPlan> plan_outputs(const std::string& scene_path, const OutputSettings& scene,

@@ -191,20 +191,55 @@ TEST(PlanOutputs, TheBlocksColorspaceAppliesToExrToo) {
   }
 }
 
-TEST(PlanOutputs, CommandLineDisplayAppliesToExr) {
+// The EXR-stays-linear rule does not depend on where the display and view came from: the
+// command line's replace the block's (its colour space included) for PNG, TIFF and JPEG, and
+// EXR stays scene-linear, as under the block's display and view.
+TEST(PlanOutputs, CommandLineDisplayLeavesExrLinearToo) {
   const Fixture f;
   ColorSettings c;
   c.display = "sRGB", c.view = "Raw";
-  // The command line's names replace the block's (its colour space included) everywhere.
   const Planned p = f.plan(f.scene_block(false, true, false), {{"a.png"}, {"b.exr"}}, 0, c);
   ASSERT_EQ(p.plans.size(), 2u);
-  for (const OutputPlan& o : p.plans) {
-    EXPECT_FALSE(o.linear) << o.path;
-    EXPECT_EQ(o.transform.colorspace, "") << o.path;
-    EXPECT_EQ(o.transform.display, "sRGB") << o.path;
-    EXPECT_EQ(o.transform.view, "Raw") << o.path;
-    EXPECT_FALSE(o.transform.display_loc.valid()) << o.path;
-  }
+  EXPECT_FALSE(p.plans[0].linear);
+  EXPECT_EQ(p.plans[0].transform.colorspace, "");
+  EXPECT_EQ(p.plans[0].transform.display, "sRGB");
+  EXPECT_EQ(p.plans[0].transform.view, "Raw");
+  EXPECT_FALSE(p.plans[0].transform.display_loc.valid());
+  EXPECT_TRUE(p.plans[1].linear);
+  EXPECT_EQ(p.plans[1].transform.colorspace, "");
+  EXPECT_EQ(p.plans[1].transform.display, "");
+  EXPECT_EQ(p.plans[1].transform.view, "");
+}
+
+TEST(PlanOutputs, EachOutputMayCarryItsOwnBitDepth) {
+  const Fixture f;
+  // -o a.png -o b.exr:32 --bit-depth 16: b's own 32 wins, a takes --bit-depth.
+  Planned p = f.plan({}, {{"a.png"}, {"b.exr", false, 32}}, 16);
+  EXPECT_EQ(p.diagnostics, "");
+  ASSERT_EQ(p.plans.size(), 2u);
+  EXPECT_EQ(p.plans[0].type, PixelType::uint16);
+  EXPECT_EQ(p.plans[1].type, PixelType::float32);
+  // The output's own depth wins over the block's too, and its error has no location.
+  p = f.plan(f.scene_block(false, false, true), {{"a.png", false, 8}, {"j.jpg", false, 16}});
+  ASSERT_EQ(p.plans.size(), 1u);
+  EXPECT_EQ(p.plans[0].type, PixelType::uint8);
+  EXPECT_EQ(p.diagnostics,
+            "error: cannot write 16-bit \"j.jpg\"\n"
+            "hint: PNG and TIFF take 8 or 16 bits, JPEG 8, EXR 16 (half) or 32 (float)\n");
+}
+
+TEST(PlanOutputs, SplitBitDepthTakesOneOrTwoDigitsAfterTheLastColon) {
+  const auto split = [](const std::string& arg) {
+    const RequestedOutput o = split_bit_depth(arg);
+    return o.path + "|" + std::to_string(o.bit_depth);
+  };
+  EXPECT_EQ(split("b.exr:32"), "b.exr|32");
+  EXPECT_EQ(split("out/a.png:16"), "out/a.png|16");
+  EXPECT_EQ(split("a.png"), "a.png|0");
+  EXPECT_EQ(split("a:b.png"), "a:b.png|0");
+  EXPECT_EQ(split("a.png:"), "a.png:|0");
+  EXPECT_EQ(split("a.png:128"), "a.png:128|0");
+  EXPECT_EQ(split(":8"), ":8|0");
 }
 
 TEST(PlanOutputs, CommandLineColorspaceAppliesToExr) {
