@@ -11,7 +11,7 @@ using enum BlockRule;
 constexpr std::array kImageKeys{
     KeySpec{"size", 2, none, nullptr, "size WIDTH HEIGHT"},
     KeySpec{"samples", 1, none, nullptr, "samples 1|4|16"},
-    KeySpec{"background", 1, none, nullptr, "background [R G B]"},
+    KeySpec{"background", 1, none, nullptr, "background [R G B]|none"},
 };
 constexpr BlockSchema kImage{"image", kImageKeys};
 

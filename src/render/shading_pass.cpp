@@ -118,6 +118,7 @@ void prepare_shading(const Scene& scene, const RenderOptions& options, const Vis
   state.context.clamp = scene.light_model.clamp;
   state.two_sided = scene.light_model.two_sided;
   state.background = scene.image.background;
+  state.transparent = scene.image.transparent;
   state.debug = options.debug_layers;
   state.debug_light = options.debug_layers ? options.debug_light : -1;
 
@@ -398,7 +399,9 @@ RegionCounts shade_region(const ShadingState& state, const VisibleFrame& frame, 
       counts.covered += size_t(spp - empty);
       float* out = image.pixel(x, y);
       for (int c = 0; c < 3; ++c) out[c] = acc[size_t(c)] * inv_spp;
-      out[3] = 1.0f;  // the background is opaque, as a GL clear colour with alpha 1
+      // The background is opaque, as a GL clear colour with alpha 1, unless `background none`:
+      // then it adds nothing and alpha is the covered fraction (colour premultiplied).
+      out[3] = state.transparent ? float(spp - empty) * inv_spp : 1.0f;
       for (int c = 4; c < channels; ++c) out[c] = acc[size_t(c - 1)] * inv_spp;
     }
   }

@@ -36,6 +36,7 @@ struct ShadingState {
   shade::ShadeContext context;   // points into `inputs`
   bool two_sided = false;
   vec3 background{0.0f};
+  bool transparent = false;  // `background none`: alpha is coverage
   std::vector<ObjectShading> objects;
   std::deque<LinkedLights> linked;  // a deque: objects point into it
   // Lit colours of the face- and vertex-lit models (front, and back when two-sided); empty

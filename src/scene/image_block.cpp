@@ -36,7 +36,16 @@ void build_image(const ast::Entry& block, BuildContext& cx) {
         }
       }
     } else if (e.key == "background") {
-      if (auto v = r.value(e)) set(val.rgb(*v, "background"), im.background);
+      // `background none`: transparent, alpha = coverage (format/SPEC.md §3).
+      if (auto v = r.value(e)) {
+        if (v->kind == ast::ValueKind::identifier && v->text == "none") {
+          im.transparent = true;
+          im.background = vec3(0.0f);
+        } else {
+          im.transparent = false;
+          set(val.rgb(*v, "background"), im.background);
+        }
+      }
     }
   }
   r.finish();

@@ -133,6 +133,9 @@ struct ImageSettings {
   int height = 480;
   int samples = 1;  // per pixel: 1, 4 or 16
   vec3 background{0.0f};
+  // `background none`: the background is transparent (colour 0, alpha 0), so every pixel's
+  // alpha is its covered fraction and its colour premultiplied by it.
+  bool transparent = false;
 };
 
 struct LightModel {
