@@ -16,6 +16,7 @@
 #include <system_error>
 
 #include "glint/core/error.h"
+#include "io/metadata.h"
 #include "io/oiio_module.h"
 
 namespace glint::io {
@@ -50,7 +51,9 @@ const OiioModule* readable(const std::string& path, std::string& why) {
 // The header of `path`; false with the reason in `why`.
 bool read_info_of(const std::string& path, ImageFileInfo& info, std::string& why) {
   const OiioModule* oiio = readable(path, why);
-  return oiio != nullptr && oiio->read_info(path, info, why);
+  if (oiio == nullptr || !oiio->read_info(path, info, why)) return false;
+  unpack_attributes(info.metadata);
+  return true;
 }
 
 // Channels [0, channels) of `path` (all when channels < 0) as float; false with the reason.

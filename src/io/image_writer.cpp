@@ -23,6 +23,7 @@
 
 #include "glint/core/error.h"
 #include "glint/core/version.h"
+#include "io/metadata.h"
 #include "io/oiio_module.h"
 
 namespace glint::io {
@@ -85,14 +86,16 @@ T quantize(float x) {
   return T(std::lround(v));
 }
 
+// The channels `index` (R, G, B and maybe A) of every pixel, quantised.
 template <typename T>
-std::vector<T> pack_rgb(const FloatImage& img, const int index[3]) {
+std::vector<T> pack_channels(const FloatImage& img, const std::vector<int>& index) {
   const size_t n = size_t(img.width) * size_t(img.height);
   const size_t stride = size_t(img.channels());
-  std::vector<T> out(3 * n);
+  const size_t m = index.size();
+  std::vector<T> out(m * n);
   for (size_t i = 0; i < n; ++i) {
-    for (size_t k = 0; k < 3; ++k) {
-      out[3 * i + k] = quantize<T>(img.pixels[i * stride + size_t(index[k])]);
+    for (size_t k = 0; k < m; ++k) {
+      out[m * i + k] = quantize<T>(img.pixels[i * stride + size_t(index[k])]);
     }
   }
   return out;
@@ -340,23 +343,30 @@ std::string write_file(const std::string& path, const FloatImage& img,
     block.data = img.pixels.data();
     block.data_type = PixelType::float32;  // OIIO converts to half itself
   } else {
-    int index[3] = {-1, -1, -1};
-    const char* names[3] = {"R", "G", "B"};
-    for (int k = 0; k < 3; ++k) {
-      const auto it = std::find(img.channel_names.begin(), img.channel_names.end(), names[k]);
-      if (it == img.channel_names.end()) {
-        return std::string(format_name(format)) +
-               " output needs channels R, G and B; the image has no " + quoted(names[k]);
-      }
-      index[k] = int(it - img.channel_names.begin());
-    }
+    // PNG and TIFF with alpha get A too, unassociated (straight) as given; JPEG has none.
+    const bool alpha = options.alpha && format != Format::jpeg;
     block.channel_names = {"R", "G", "B"};
+    if (alpha) block.channel_names.push_back("A");
+    std::vector<int> index;
+    for (const std::string& name : block.channel_names) {
+      const auto it = std::find(img.channel_names.begin(), img.channel_names.end(), name);
+      if (it == img.channel_names.end()) {
+        return std::string(format_name(format)) + " output needs channels " +
+               (alpha ? "R, G, B and A" : "R, G and B") + "; the image has no " + quoted(name);
+      }
+      index.push_back(int(it - img.channel_names.begin()));
+    }
+    if (alpha) {
+      block.alpha_channel = 3;
+      // OIIO would otherwise un-premultiply the quantised values (in integers) itself.
+      block.attributes.emplace_back("oiio:UnassociatedAlpha", "1");
+    }
     if (options.type == PixelType::uint8) {
-      u8_data = pack_rgb<uint8_t>(img, index);
+      u8_data = pack_channels<uint8_t>(img, index);
       block.data = u8_data.data();
       block.data_type = PixelType::uint8;
     } else {
-      u16_data = pack_rgb<uint16_t>(img, index);
+      u16_data = pack_channels<uint16_t>(img, index);
       block.data = u16_data.data();
       block.data_type = PixelType::uint16;
     }
@@ -366,6 +376,7 @@ std::string write_file(const std::string& path, const FloatImage& img,
     if (key.empty()) return "metadata with an empty name";
     block.attributes.emplace_back(key, value);
   }
+  block.attributes = attributes_for(format, std::move(block.attributes));
 
   std::string why;
   const OiioModule* oiio = oiio_module(why);

@@ -33,6 +33,10 @@ struct WriteOptions {
   // Stored as string attributes (EXR header attributes, PNG text chunks, TIFF/JPEG metadata).
   // "Software" is set to "glint <version>" unless given here.
   std::vector<std::pair<std::string, std::string>> metadata;
+  // PNG and TIFF: also write the A channel, whose colour channels are given straight
+  // (unassociated); stored as such (JPEG has no alpha and ignores it). EXR always writes every
+  // channel, A included, and its colour is premultiplied by convention.
+  bool alpha = false;
 };
 
 // .png/.tif/.tiff/.jpg/.jpeg -> uint8, .exr -> half. Throws glint::Error for other extensions.
@@ -50,9 +54,11 @@ const char* to_string(PixelType type);
 
 // Which channels go to the file:
 //   EXR: all of them, in order (beauty plus layers such as "diffuse.R"), zip compression.
-//   PNG, JPEG, TIFF: R, G, B (looked up by name), no alpha. PNG's writer would quantise
-//     premultiplied values and un-premultiply in integers; TIFF drops alpha too so that every
-//     8/16-bit format holds the same display-encoded RGB.
+//   PNG, JPEG, TIFF: R, G, B (looked up by name); PNG and TIFF also A, straight, when
+//     options.alpha is set (OIIO's PNG writer would otherwise un-premultiply quantised values
+//     in integers). Without it every 8/16-bit format holds the same display-encoded RGB.
+//   Metadata: PNG and EXR keep every attribute; TIFF and JPEG carry the "glint:*" ones in
+//     their ImageDescription, which read_image_info unpacks (io/metadata.h).
 // Valid types: EXR half/float32, PNG and TIFF uint8/uint16, JPEG uint8. An invalid
 // combination, a malformed image or a failed write is an error (naming the path) at `loc` in
 // `diags`, and returns false; on failure no file is created and an existing destination is
