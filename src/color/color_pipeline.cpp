@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <filesystem>
 #include <sstream>
 #include <utility>
@@ -101,6 +102,19 @@ OCIO::GroupTransformRcPtr group(std::initializer_list<OCIO::ConstTransformRcPtr>
   auto g = OCIO::GroupTransform::Create();
   for (const auto& t : transforms) g->appendTransform(t->createEditableCopy());
   return g;
+}
+
+// True when `cpu` is a linear map (a matrix), tested on a grey and a colour at two
+// exposures: OCIO 2.1 has no Config::isColorSpaceLinear.
+bool is_linear(const OCIO::CPUProcessor& cpu) {
+  float px[4][3] = {
+      {0.18f, 0.18f, 0.18f}, {0.72f, 0.72f, 0.72f}, {0.5f, 0.2f, 0.1f}, {2.0f, 0.8f, 0.4f}};
+  for (auto& p : px) cpu.applyRGB(p);
+  for (int k = 0; k < 3; ++k) {
+    if (std::abs(px[1][k] - 4.0f * px[0][k]) > 1e-4f * (1.0f + std::abs(px[1][k]))) return false;
+    if (std::abs(px[3][k] - 4.0f * px[2][k]) > 1e-4f * (1.0f + std::abs(px[3][k]))) return false;
+  }
+  return true;
 }
 
 OCIO::ColorSpaceRcPtr colorspace(OCIO::ReferenceSpaceType ref, const char* name, const char* family,
@@ -324,7 +338,10 @@ ColorPipeline::Processor ColorPipeline::processor(const OutputTransform& output)
       }
       result.m_resolved.colorspace = cs->getName();
       result.m_label = cs->getName();
+      result.m_encoded = cs->getName();
       proc = cfg->getProcessor(m_linear_source.c_str(), cs->getName());
+      result.m_scene_linear = cs->getReferenceSpaceType() == OCIO::REFERENCE_SPACE_SCENE &&
+                              !cs->isData() && is_linear(*proc->getDefaultCPUProcessor());
     } else {
       const std::vector<std::string> all = displays();
       const std::string display = output.display.empty() ? default_display() : output.display;
@@ -340,6 +357,7 @@ ColorPipeline::Processor ColorPipeline::processor(const OutputTransform& output)
       result.m_resolved.display = *d;
       result.m_resolved.view = *v;
       result.m_label = *d + " / " + *v;
+      result.m_encoded = cfg->getDisplayViewColorSpaceName(d->c_str(), v->c_str());
       auto dvt = OCIO::DisplayViewTransform::Create();
       dvt->setSrc(m_linear_source.c_str());
       dvt->setDisplay(d->c_str());
@@ -390,6 +408,10 @@ std::string ColorPipeline::serialize() const {
     throw Error("cannot serialize " + describe() + ": " + e.what());
   }
   return os.str();
+}
+
+std::string ocio_version() {
+  return OCIO::GetVersion();
 }
 
 void silence_ocio_logging() {

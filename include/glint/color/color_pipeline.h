@@ -54,6 +54,13 @@ class ColorPipeline {
     const OutputTransform& resolved() const { return m_resolved; }
     // The source colour space (the pipeline's linear_source()).
     const std::string& source() const { return m_source; }
+    // The colour space the output values are in: the colour space, or the one a display/view
+    // ends in ("sRGB - Display"; "raw" for the embedded config's Raw view). For the
+    // oiio:ColorSpace label of the written file.
+    const std::string& encoded_colorspace() const { return m_encoded; }
+    // True when the output is scene-referred, not data, and linear (a colour space such as
+    // ACEScg): display-referred formats (PNG, TIFF, JPEG) should not hold it.
+    bool scene_linear() const { return m_scene_linear; }
 
    private:
     friend class ColorPipeline;
@@ -61,6 +68,8 @@ class ColorPipeline {
     std::shared_ptr<const Impl> m_impl;
     std::string m_label;
     std::string m_source;
+    std::string m_encoded;
+    bool m_scene_linear = false;
     OutputTransform m_resolved;
   };
 
@@ -114,5 +123,8 @@ class ColorPipeline {
 // inactive colour spaces). This turns it off for the whole process: for main() to call once,
 // as the library itself never prints.
 void silence_ocio_logging();
+
+// The OpenColorIO library's version ("2.1.2"), for `glint --version`.
+std::string ocio_version();
 
 }  // namespace glint::color
