@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <chrono>
 #include <exception>
 #include <filesystem>
@@ -130,9 +131,12 @@ class Runner {
 
     // Where the images go, decided (and validated) before any rendering work.
     std::vector<RequestedOutput> requested;
-    for (const std::string& o : m_job.outputs) {
+    for (const std::string& arg : m_job.outputs) {
       std::error_code ec;
-      requested.push_back({o, (!o.empty() && o.back() == '/') || fs::is_directory(o, ec)});
+      // "b.exr:32" carries its own bit depth; an existing file or folder of that name wins.
+      RequestedOutput o = fs::exists(arg, ec) ? RequestedOutput{arg} : split_bit_depth(arg);
+      o.is_directory = (!o.path.empty() && o.path.back() == '/') || fs::is_directory(o.path, ec);
+      requested.push_back(o);
     }
     std::vector<OutputPlan> plans = plan_outputs(m_job.scene_path, scene.output, requested,
                                                  m_job.bit_depth, m_job.color, diags());
@@ -151,6 +155,7 @@ class Runner {
       if (!processors[i]) fail(JobStatus::scene_error);
     }
     if (m_result.status == JobStatus::scene_error) return;
+    warn_scene_linear_in_display_formats(plans, processors);
 
     m_result.input_hash =
         input_hash(m_result.sources, scene, settings_text(plans, processors, *pipeline));
@@ -170,8 +175,10 @@ class Runner {
       std::error_code ec;
       if (m_job.create_directories && !dir.empty()) fs::create_directories(dir, ec);
       if (!dir.empty() && !fs::is_directory(dir, ec)) {
-        diags().error(plans[i].loc, fmt::format("cannot write \"{}\": no directory \"{}\"",
-                                                plans[i].path, dir.string()));
+        diags().error(
+            plans[i].loc,
+            fmt::format("cannot write \"{}\": no directory \"{}\"", plans[i].path, dir.string()),
+            m_job.missing_directory_hint);
         m_result.outputs[i].status = OutputStatus::failed;
         fail(JobStatus::runtime_failure);
       } else {
@@ -192,31 +199,73 @@ class Runner {
     rendered.visible.reset();
 
     const auto t_write0 = Clock::now();
+    const bool alpha = scene.image.transparent;
+    // Un-premultiplied once, for the outputs that colour-convert (OCIO transforms straight
+    // colour) and the straight formats.
+    std::optional<FloatImage> straight;
     for (size_t i = 0; i < plans.size(); ++i) {
       OutputResult& out = m_result.outputs[i];
       if (out.status == OutputStatus::failed) continue;
       const OutputPlan& plan = plans[i];
       io::WriteOptions w;
       w.type = plan.type;
+      w.alpha = alpha;
+      const std::string colorspace =
+          plan.linear ? pipeline->linear_source() : processors[i]->encoded_colorspace();
       w.metadata = {{"glint:version", kVersion},
                     {"glint:scene", m_job.scene_path},
                     {"glint:params", params_text(scene)},
                     {"glint:input_hash", m_result.input_hash},
-                    {"glint:ocio_config", pipeline->describe()}};
+                    {"glint:ocio_config", pipeline->describe()},
+                    {"glint:colorspace", colorspace},
+                    {"oiio:ColorSpace", colorspace}};
+      if (!plan.linear) w.metadata.push_back({"glint:output_transform", processors[i]->label()});
+      append_work_metadata(w.metadata);
       bool ok = false;
       if (plan.linear) {
-        w.metadata.push_back({"glint:colorspace", pipeline->linear_source()});
         ok = io::write_image(plan.path, rendered.image, w, diags(), plan.loc);
       } else {
-        FloatImage img = rendered.image;
+        if (alpha && !straight) straight = unpremultiplied(rendered.image);
+        FloatImage img = alpha ? *straight : rendered.image;
         processors[i]->apply(img);  // R, G, B only: alpha and debug layers stay as rendered
-        w.metadata.push_back({"glint:output_transform", processors[i]->label()});
+        // EXR is premultiplied by convention; JPEG has no alpha: the colour over black.
+        if (alpha && plan.format != io::ImageFormat::png && plan.format != io::ImageFormat::tiff) {
+          premultiply(img);
+        }
         ok = io::write_image(plan.path, img, w, diags(), plan.loc);
       }
       out.status = ok ? OutputStatus::written : OutputStatus::failed;
       if (!ok) fail(JobStatus::runtime_failure);
     }
     m_result.timings.write = ms_between(t_write0, Clock::now());
+  }
+
+  // PNG, TIFF and JPEG are display-referred: 8 or 16 bits of a scene-linear colour space (an
+  // explicit --colorspace ACEScg) band in the darks and clip at 1. Written as asked, labelled
+  // so, and warned about.
+  void warn_scene_linear_in_display_formats(
+      const std::vector<OutputPlan>& plans,
+      const std::vector<std::optional<color::ColorPipeline::Processor>>& processors) {
+    for (size_t i = 0; i < plans.size(); ++i) {
+      if (plans[i].linear || plans[i].format == io::ImageFormat::exr) continue;
+      if (!processors[i]->scene_linear()) continue;
+      diags().warning(plans[i].loc.valid() ? plans[i].loc : plans[i].transform.colorspace_loc,
+                      fmt::format("\"{}\" gets scene-linear \"{}\" values, and {} is a "
+                                  "display-referred format",
+                                  plans[i].path, processors[i]->encoded_colorspace(),
+                                  io::format_name(plans[i].format)),
+                      "write .exr for scene-linear data, or give a display and view");
+    }
+  }
+
+  // The frame's render time and work counts, in every image (metadata, not pixels).
+  void append_work_metadata(std::vector<std::pair<std::string, std::string>>& m) const {
+    const render::RenderStats& st = m_result.stats;
+    m.push_back({"glint:render_ms", fmt::format("{:.1f}", m_result.timings.render)});
+    m.push_back({"glint:triangles", std::to_string(st.triangles)});
+    m.push_back({"glint:triangles_rasterized", std::to_string(st.triangles_rasterized)});
+    m.push_back({"glint:samples_covered", std::to_string(st.covered_samples)});
+    m.push_back({"glint:shaded", std::to_string(st.shaded)});
   }
 
   // What besides the scene changes an output's pixels, for the input hash.
@@ -265,6 +314,30 @@ class Runner {
 };
 
 }  // namespace
+
+FloatImage unpremultiplied(const FloatImage& img) {
+  FloatImage out = img;
+  const auto a = std::find(img.channel_names.begin(), img.channel_names.end(), "A");
+  if (a == img.channel_names.end()) return out;
+  const size_t ia = size_t(a - img.channel_names.begin());
+  const size_t stride = size_t(img.channels());
+  for (size_t p = 0; p + stride <= out.pixels.size(); p += stride) {
+    const float alpha = out.pixels[p + ia];
+    for (size_t k = 0; k < 3; ++k)
+      out.pixels[p + k] = alpha > 0.0f ? out.pixels[p + k] / alpha : 0.0f;
+  }
+  return out;
+}
+
+void premultiply(FloatImage& img) {
+  const auto a = std::find(img.channel_names.begin(), img.channel_names.end(), "A");
+  if (a == img.channel_names.end()) return;
+  const size_t ia = size_t(a - img.channel_names.begin());
+  const size_t stride = size_t(img.channels());
+  for (size_t p = 0; p + stride <= img.pixels.size(); p += stride) {
+    for (size_t k = 0; k < 3; ++k) img.pixels[p + k] *= img.pixels[p + ia];
+  }
+}
 
 Diagnostics warnings_as_errors(const Diagnostics& diags) {
   if (warning_count(diags) == 0) return diags;

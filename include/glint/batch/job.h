@@ -47,8 +47,11 @@ struct Job {
   // Batch: skip the render when every output exists and records this job's input hash
   // (glint:input_hash); false (--force, glint render) renders anyway.
   bool skip_up_to_date = false;
-  // Batch: create the outputs' missing directories instead of failing them.
+  // Batch, `glint render --mkdir`: create the outputs' missing directories instead of failing
+  // them.
   bool create_directories = false;
+  // The hint of the error for a missing output directory (the CLI names its flag); empty: none.
+  std::string missing_directory_hint;
 };
 
 enum class JobStatus {
@@ -95,6 +98,13 @@ JobResult run_job(const Job& job);
 SceneSummary summarize(const Scene& s);
 // The resolved parameters as "a=1, b=[1 0 0]", for image metadata.
 std::string params_text(const Scene& s);
+
+// Alpha (format/SPEC.md §3, `background none`): the renderer's colour is premultiplied by A.
+// unpremultiplied: R, G, B divided by A (0 where A is 0), the straight colour PNG and TIFF
+// store and OCIO transforms; premultiply: the inverse. Images without an A channel pass
+// unchanged; only R, G, B (channels 0-2) change.
+FloatImage unpremultiplied(const FloatImage& img);
+void premultiply(FloatImage& img);
 
 // `diags` with every warning turned into an error (message suffixed " [--werror]"), for
 // warnings_as_errors; other items unchanged and in order.
