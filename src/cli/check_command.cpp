@@ -19,7 +19,7 @@ int run_check(const CheckArgs& args) {
   for (const std::string& path : args.scenes) {
     job.scene_path = path;
     const batch::JobResult result = batch::run_job(job);
-    print_diagnostics(result);
+    print_diagnostics(result, args.scenes.size() > 1 ? path : std::string());
     if (result.status == batch::JobStatus::ok && args.verbosity != Verbosity::quiet) {
       std::printf("%s: ok\n", path.c_str());
     }

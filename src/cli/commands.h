@@ -33,8 +33,9 @@ struct RenderFlags {
 };
 
 struct RenderArgs {
-  std::vector<std::string> scenes;
+  std::vector<std::string> scenes;   // "-": standard input
   std::vector<std::string> outputs;  // -o, may repeat; a directory gets SCENE-STEM.png
+  bool mkdir = false;                // --mkdir: create missing output folders
   RenderFlags flags;
 };
 

@@ -95,10 +95,16 @@ std::vector<std::string> include_path(const std::vector<std::string>& flags) {
   return dirs;
 }
 
-void print_diagnostics(const batch::JobResult& result) {
+void print_diagnostics(const batch::JobResult& result, const std::string& scene) {
   std::string text;
-  for (const Diagnostic& d : result.diagnostics.items()) {
+  for (const Diagnostic& item : result.diagnostics.items()) {
+    Diagnostic d = item;
     if (d.loc.file == FileLoc::kNoFile) text += "glint: ";
+    // The loader names each --set value's little source file "<--set>" (scene/params.cpp).
+    if (!scene.empty() && d.loc.file != FileLoc::kNoFile &&
+        result.sources.name(d.loc.file) == "<--set>") {
+      d.message += " (scene \"" + scene + "\")";
+    }
     text += format_diagnostic(d, result.sources);
   }
   const Diagnostics& all = result.diagnostics;

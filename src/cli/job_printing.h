@@ -33,8 +33,9 @@ std::string env_ocio();
 std::vector<std::string> include_path(const std::vector<std::string>& flags);
 
 // Prints every diagnostic of `result` to stderr, like a compiler; one without a file is
-// prefixed "glint: ".
-void print_diagnostics(const batch::JobResult& result);
+// prefixed "glint: ". With `scene` not empty (a command given several scenes), a diagnostic
+// about a --set value ends in ` (scene "SCENE")`: the same flag is checked against each scene.
+void print_diagnostics(const batch::JobResult& result, const std::string& scene = {});
 
 // 0 ok, 1 runtime or I/O failure, 2 scene or usage error.
 int exit_code(batch::JobStatus status);

@@ -3,18 +3,24 @@
 #include <signal.h>
 #include <tbb/global_control.h>
 #include <tbb/info.h>
+#include <tbb/version.h>
 #include <unistd.h>
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
 #include <cstdio>
+#include <cstring>
 #include <exception>
 #include <new>
+#include <string>
+#include <vector>
 
 #include "cli/commands.h"
 #include "glint/color/color_pipeline.h"
+#include "glint/core/diagnostic.h"
 #include "glint/core/version.h"
 #include "glint/io/image_writer.h"
+#include "glint/io/oiio_version.h"
 
 namespace {
 
@@ -105,21 +111,84 @@ void finish_render_flags(CLI::App* cmd, RenderFlags& f) {
   if (!f.debug_light.empty()) f.debug_layers = true;
 }
 
+// Set by CMakeLists.txt at configure time: `git describe --always --dirty`, or "unknown".
+#ifndef GLINT_GIT_COMMIT
+#define GLINT_GIT_COMMIT "unknown"
+#endif
+
+// What `glint --version` prints: glint and the libraries that decide its output. OIIO's is the
+// version the image module was built against, so that --version does not load the module.
+std::string version_text() {
+  return std::string("glint ") + glint::kVersion + " (commit " + GLINT_GIT_COMMIT +
+         ")\nscene format: glint " + std::to_string(glint::kFormatVersion) + "\nOpenImageIO " +
+         glint::io::oiio_build_version() + " (image module, loaded on first use)\nOpenColorIO " +
+         glint::color::ocio_version() + "\noneTBB " + TBB_runtime_version() + " (interface " +
+         std::to_string(TBB_runtime_interface_version()) + ")";
+}
+
+// Every CLI11 error as glint prints its own: "glint: error: ...", then where to read more.
+std::string failure_message(const CLI::App* app, const CLI::Error& e) {
+  std::string help = "glint help";
+  for (const CLI::App* sub : app->get_subcommands()) help += " " + sub->get_name();
+  return std::string("glint: error: ") + e.what() + "\nhint: run '" + help + "' for the usage\n";
+}
+
+// Checks CLI11 cannot make: an unknown command with the closest name, and a --set vector the
+// shell split at its spaces (`--set c=[1 0 0]` arrives as "c=[1", "0", "0]"). Prints the error
+// and returns false.
+bool precheck(int argc, char** argv, const std::vector<std::string>& commands) {
+  if (argc >= 2 && argv[1][0] != '-' &&
+      std::find(commands.begin(), commands.end(), argv[1]) == commands.end()) {
+    const std::string close = glint::suggest(argv[1], commands);
+    std::fprintf(
+        stderr, "glint: error: unknown command \"%s\"%s\nhint: run 'glint help' for the commands\n",
+        argv[1], close.empty() ? "" : ("; did you mean \"" + close + "\"?").c_str());
+    return false;
+  }
+  for (int i = 1; i < argc; ++i) {
+    std::string value;
+    if (std::strcmp(argv[i], "--set") == 0 && i + 1 < argc) {
+      value = argv[++i];
+    } else if (std::strncmp(argv[i], "--set=", 6) == 0) {
+      value = argv[i] + 6;
+    } else {
+      continue;
+    }
+    const auto depth = [](const std::string& s) {
+      return std::count(s.begin(), s.end(), '[') - std::count(s.begin(), s.end(), ']');
+    };
+    if (depth(value) <= 0) continue;
+    std::string joined = value;
+    for (int j = i + 1; j < argc && depth(joined) > 0; ++j) joined += std::string(" ") + argv[j];
+    if (depth(joined) != 0) continue;  // not a split vector: the parameter's own error follows
+    std::fprintf(stderr,
+                 "glint: error: --set \"%s\" is cut short: the shell split the vector at its "
+                 "spaces\nhint: quote it: --set '%s'\n",
+                 value.c_str(), joined.c_str());
+    return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"glint: a scene-description batch renderer for shading studies"};
+  CLI::App app{"glint: a scene-description batch renderer for shading studies", "glint"};
   app.require_subcommand(1);
-  app.set_version_flag("--version", std::string("glint ") + glint::kVersion);
+  app.failure_message(failure_message);
+  app.set_version_flag("--version", version_text);
 
   RenderArgs r;
   CLI::App* render = app.add_subcommand("render", "Render scenes to PNG, EXR, TIFF or JPEG");
-  render->add_option("scenes", r.scenes, "Scene files (.glint)")->required();
+  render->add_option("scenes", r.scenes, "Scene files (.glint); - reads one from standard input")
+      ->required();
+  render->add_flag("--mkdir", r.mkdir, "Create the output files' missing folders");
   one_per_use(
       render->add_option("-o,--output", r.outputs,
-                         "Output image; may repeat (one render, several files). A directory gets "
-                         "SCENE.png. Default: the scene's output block, else SCENE.png. With "
-                         "several scenes, only directories"))
+                         "Output image; may repeat (one render, several files). FILE:BITS "
+                         "gives it its own bit depth (b.exr:32). A directory gets SCENE.png. "
+                         "Default: the scene's output block, else SCENE.png. With several "
+                         "scenes, only directories"))
       ->type_name("OUT");
   add_render_flags(render, r.flags);
 
@@ -212,11 +281,37 @@ int main(int argc, char** argv) {
       ->needs(serve->add_option("--view", sv.view, "OCIO view"));
   serve->add_option("--threads", sv.threads, "Render threads")->check(CLI::Range(1, 1024));
 
+  std::string help_topic;
+  CLI::App* help = app.add_subcommand("help", "Print the usage of glint or of one command");
+  help->add_option("command", help_topic, "A command");
+
+  std::vector<std::string> commands;
+  for (const CLI::App* sub : {render, batch, sweep, check, deps, serve, help}) {
+    commands.push_back(sub->get_name());
+  }
+  if (!precheck(argc, argv, commands)) return kExitScene;
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     const int rc = app.exit(e);
     return rc == 0 ? kExitOk : kExitScene;
+  }
+
+  if (*help) {
+    if (help_topic.empty()) {
+      // app.help() would print the selected subcommand's (help's own) usage.
+      std::fputs(app.get_formatter()->make_help(&app, "glint", CLI::AppFormatMode::Normal).c_str(),
+                 stdout);
+      return kExitOk;
+    }
+    if (std::find(commands.begin(), commands.end(), help_topic) == commands.end()) {
+      const std::string close = glint::suggest(help_topic, commands);
+      std::fprintf(stderr, "glint: error: unknown command \"%s\"%s\n", help_topic.c_str(),
+                   close.empty() ? "" : ("; did you mean \"" + close + "\"?").c_str());
+      return kExitScene;
+    }
+    std::fputs(app.get_subcommand(help_topic)->help("glint").c_str(), stdout);
+    return kExitOk;
   }
 
   // OCIO logs warnings about valid configs (e.g. inactive colour spaces) to stderr; glint

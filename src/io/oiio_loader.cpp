@@ -8,6 +8,7 @@
 #include <system_error>
 #include <vector>
 
+#include "glint/io/oiio_version.h"
 #include "io/oiio_module.h"
 
 // Set by CMakeLists.txt: the installed module's folder relative to the installed executable's,
@@ -17,6 +18,10 @@
 #endif
 #ifndef GLINT_OIIO_MODULE_BUILD_PATH
 #define GLINT_OIIO_MODULE_BUILD_PATH ""
+#endif
+// The OpenImageIO version the module is built against (pkg-config's).
+#ifndef GLINT_OIIO_VERSION
+#define GLINT_OIIO_VERSION "unknown"
 #endif
 
 namespace glint::io {
@@ -92,6 +97,10 @@ Loaded load() {
 }
 
 }  // namespace
+
+const char* oiio_build_version() {
+  return GLINT_OIIO_VERSION;
+}
 
 const OiioModule* oiio_module(std::string& why) {
   static const Loaded loaded = load();  // thread-safe, once

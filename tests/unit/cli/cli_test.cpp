@@ -75,7 +75,7 @@ object o { icosphere 1  material { diffuse [0.5 0.5 0.5] } }
 TEST(Cli, Version) {
   const Outcome r = glint("--version");
   EXPECT_EQ(r.code, 0);
-  EXPECT_EQ(r.out, "glint 0.1.0\n");
+  EXPECT_EQ(r.out.rfind("glint 0.1.0 (commit ", 0), 0u) << r.out;  // the rest: usage_cli_test
 }
 
 TEST(Cli, HelpListsSubcommandsAndFlags) {
@@ -235,7 +235,8 @@ TEST(Cli, EveryOutputIsAttemptedAndReported) {
                           (d / "b.png").string());
   EXPECT_EQ(r.code, 1);
   EXPECT_EQ(r.err, "glint: error: cannot write \"" + bad + "\": no directory \"" +
-                       (d / "no").string() + "\"\n");
+                       (d / "no").string() +
+                       "\"\nhint: create it, or pass --mkdir to create missing output folders\n");
   EXPECT_EQ(r.out, "wrote " + (d / "b.png").string() + "\n");
   EXPECT_TRUE(fs::exists(d / "b.png"));
 }

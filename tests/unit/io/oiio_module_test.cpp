@@ -61,7 +61,11 @@ Outcome glint_without_module(const std::string& args) {
 TEST(OiioModule, VersionRunsWithoutTheModule) {
   const Outcome r = glint_without_module("--version");
   EXPECT_EQ(r.code, 0);
-  EXPECT_EQ(r.out, "glint 0.1.0\n");
+  // The whole text is checked in usage_cli_test.cpp; OIIO's version comes without the module.
+  EXPECT_EQ(r.out.rfind("glint 0.1.0 (commit ", 0), 0u) << r.out;
+  EXPECT_NE(r.out.find("\nOpenImageIO 2.4.7.1 (image module, loaded on first use)\n"),
+            std::string::npos)
+      << r.out;
   EXPECT_EQ(r.err, "");
 }
 
