@@ -92,7 +92,8 @@ if(NOT GLINT_SANITIZE AND NOT GLINT_FUZZ)
 endif()
 target_compile_definitions(glint_io PRIVATE
   GLINT_OIIO_MODULE_RELDIR="${glint_oiio_reldir}"
-  GLINT_OIIO_MODULE_BUILD_PATH="$<TARGET_FILE:glint_oiio>")
+  GLINT_OIIO_MODULE_BUILD_PATH="$<TARGET_FILE:glint_oiio>"
+  GLINT_OIIO_VERSION="${OIIO_VERSION}")
 add_dependencies(glint_io glint_oiio)  # whatever links io/ (glint, tests, benches) has it built
 glint_module(batch DEPS glint_scene glint_render glint_color glint_io OpenSSL::Crypto
              nlohmann_json::nlohmann_json)
@@ -107,8 +108,27 @@ file(GLOB cli_srcs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/cli/*.cpp)
 add_executable(glint ${cli_srcs})
 target_include_directories(glint PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(glint PRIVATE glint_lib CLI11::CLI11 fmt::fmt)
+# The commit `glint --version` names, taken when CMake configures (rerun cmake to refresh it).
+find_package(Git QUIET)
+set(GLINT_GIT_COMMIT "unknown")
+if(GIT_FOUND)
+  execute_process(COMMAND ${GIT_EXECUTABLE} describe --always --dirty --abbrev=12
+                  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} OUTPUT_VARIABLE git_commit
+                  OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET RESULT_VARIABLE git_rc)
+  if(git_rc EQUAL 0 AND git_commit)
+    set(GLINT_GIT_COMMIT "${git_commit}")
+  endif()
+endif()
+set_source_files_properties(${PROJECT_SOURCE_DIR}/src/cli/main.cpp PROPERTIES
+                            COMPILE_DEFINITIONS "GLINT_GIT_COMMIT=\"${GLINT_GIT_COMMIT}\"")
 install(TARGETS glint RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(TARGETS glint_oiio LIBRARY DESTINATION ${GLINT_OIIO_MODULE_DIR})
+# The man page and the shell completions (tests/unit/cli/install_cli_test.cpp installs into a
+# DESTDIR and runs the installed binary).
+install(FILES docs/glint.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+install(FILES completions/glint.bash DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions
+        RENAME glint)
+install(FILES completions/_glint DESTINATION ${CMAKE_INSTALL_DATADIR}/zsh/site-functions)
 
 # glref, the independent OpenGL (Mesa llvmpipe) reference renderer from ../shared, built as
 # its own program (not sanitized, not part of glint) when its source and OSMesa are present.
