@@ -358,6 +358,8 @@ ColorPipeline::Processor ColorPipeline::processor(const OutputTransform& output)
       result.m_resolved.view = *v;
       result.m_label = *d + " / " + *v;
       result.m_encoded = cfg->getDisplayViewColorSpaceName(d->c_str(), v->c_str());
+      // A shared view (the ASWF configs') may end in the colour space named like its display.
+      if (result.m_encoded == OCIO::OCIO_VIEW_USE_DISPLAY_NAME) result.m_encoded = *d;
       auto dvt = OCIO::DisplayViewTransform::Create();
       dvt->setSrc(m_linear_source.c_str());
       dvt->setDisplay(d->c_str());
