@@ -105,10 +105,8 @@ TEST_F(MetadataTest, StraightAlphaIsStoredAsGiven) {
     ASSERT_EQ(std::system(cmd.c_str()), 0);
     std::ifstream f(out);
     const std::string text((std::istreambuf_iterator<char>(f)), {});
-    EXPECT_NE(text.find("Pixel (0, 0): 64 128 255 128 ("),
-              std::string::npos)
-        << name << "\n"
-        << text;
+    EXPECT_NE(text.find("Pixel (0, 0): 64 128 255 128 ("), std::string::npos) << name << "\n"
+                                                                              << text;
     EXPECT_NE(text.find("Pixel (1, 0): 0 0 0 0 ("), std::string::npos) << text;
   }
   // Without the option: RGB only, as before.
