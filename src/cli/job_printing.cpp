@@ -95,14 +95,18 @@ std::vector<std::string> include_path(const std::vector<std::string>& flags) {
   return dirs;
 }
 
-void print_diagnostics(const batch::JobResult& result) {
-  print_diagnostics(result.diagnostics, result.sources);
-}
+namespace {
 
-void print_diagnostics(const Diagnostics& all, const SourceManager& sources) {
+// With `scene` not empty, a diagnostic about a --set value names the scene it was checked in.
+void print_all(const Diagnostics& all, const SourceManager& sources, const std::string& scene) {
   std::string text;
-  for (const Diagnostic& d : all.items()) {
+  for (const Diagnostic& item : all.items()) {
+    Diagnostic d = item;
     if (d.loc.file == FileLoc::kNoFile) text += "glint: ";
+    // The loader names each --set value's little source file "<--set>" (scene/params.cpp).
+    if (!scene.empty() && d.loc.file != FileLoc::kNoFile && sources.name(d.loc.file) == "<--set>") {
+      d.message += " (scene \"" + scene + "\")";
+    }
     text += format_diagnostic(d, sources);
   }
   size_t kept = 0;
@@ -111,6 +115,16 @@ void print_diagnostics(const Diagnostics& all, const SourceManager& sources) {
     text += std::to_string(all.error_count()) + " errors generated.\n";
   }
   std::fwrite(text.data(), 1, text.size(), stderr);
+}
+
+}  // namespace
+
+void print_diagnostics(const batch::JobResult& result, const std::string& scene) {
+  print_all(result.diagnostics, result.sources, scene);
+}
+
+void print_diagnostics(const Diagnostics& all, const SourceManager& sources) {
+  print_all(all, sources, {});
 }
 
 int exit_code(batch::JobStatus status) {

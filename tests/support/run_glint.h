@@ -1,6 +1,6 @@
-// Runs the glint program as a user does, for the CLI tests: exit code, stdout and stderr of
-// one command. Header-only, test code only (GLINT_EXE and GLINT_BINARY_DIR come from
-// tests/CMakeLists.txt). The older CLI test files still carry their own copy of this.
+// Runs the glint executable as a user would, for the CLI tests: a shell command line in a
+// folder, with optional standard input, capturing the exit code, stdout and stderr. $OCIO and
+// $GLINT_PATH are unset so that the machine's environment cannot change the outcome.
 #pragma once
 
 #include <sys/wait.h>
@@ -26,23 +26,30 @@ inline std::string slurp(const std::filesystem::path& p) {
   return s.str();
 }
 
-inline void write_file(const std::filesystem::path& p, const std::string& text) {
-  std::filesystem::create_directories(p.parent_path());
+inline void write_text(const std::filesystem::path& p, const std::string& text) {
+  if (!p.parent_path().empty()) std::filesystem::create_directories(p.parent_path());
   std::ofstream(p, std::ios::binary) << text;
 }
 
-// `glint ARGS` (shell syntax) run in `dir`, without $OCIO and $GLINT_PATH.
-inline GlintRun run_glint(const std::filesystem::path& dir, const std::string& args) {
+// A fresh folder under the build tree for one test (ctest runs tests in parallel processes).
+inline std::filesystem::path fresh_dir(const std::string& suite, const std::string& name) {
+  const std::filesystem::path p = std::filesystem::path(GLINT_BINARY_DIR) / suite / name;
+  std::filesystem::remove_all(p);
+  std::filesystem::create_directories(p);
+  return p;
+}
+
+// `exe ARGS` run in `cwd`, stdin from `stdin_path` (empty: /dev/null), `env` prepended
+// (VAR=VALUE ... or empty).
+inline GlintRun run_program(const std::string& exe, const std::string& args,
+                            const std::filesystem::path& cwd, const std::string& stdin_path = {},
+                            const std::string& env = {}) {
   static int n = 0;
-  const std::filesystem::path capture = std::filesystem::path(GLINT_BINARY_DIR) / "run_glint";
-  std::filesystem::create_directories(capture);
-  // ctest runs tests in parallel processes: the pid keeps their capture files apart.
-  const std::string id = std::to_string(getpid()) + "-" + std::to_string(n++);
-  const std::filesystem::path out = capture / ("out" + id + ".txt");
-  const std::filesystem::path err = capture / ("err" + id + ".txt");
-  const std::string cmd = "cd '" + dir.string() + "' && env -u OCIO -u GLINT_PATH '" + GLINT_EXE +
-                          "' " + args + " >'" + out.string() + "' 2>'" + err.string() +
-                          "' </dev/null";
+  const std::string id = std::to_string(::getpid()) + "-" + std::to_string(n++);
+  const std::filesystem::path out = cwd / (".out" + id), err = cwd / (".err" + id);
+  const std::string cmd = "cd '" + cwd.string() + "' && env -u OCIO -u GLINT_PATH " + env + " '" +
+                          exe + "' " + args + " >'" + out.string() + "' 2>'" + err.string() +
+                          "' <'" + (stdin_path.empty() ? "/dev/null" : stdin_path) + "'";
   const int status = std::system(cmd.c_str());
   GlintRun r;
   r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
@@ -51,6 +58,16 @@ inline GlintRun run_glint(const std::filesystem::path& dir, const std::string& a
   std::filesystem::remove(out);
   std::filesystem::remove(err);
   return r;
+}
+
+inline GlintRun run_glint(const std::string& args, const std::filesystem::path& cwd,
+                          const std::string& stdin_path = {}, const std::string& env = {}) {
+  return run_program(GLINT_EXE, args, cwd, stdin_path, env);
+}
+
+// The same with the folder first: `glint ARGS` run in `dir`.
+inline GlintRun run_glint_in(const std::filesystem::path& dir, const std::string& args) {
+  return run_program(GLINT_EXE, args, dir);
 }
 
 }  // namespace glint::test

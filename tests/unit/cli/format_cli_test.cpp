@@ -14,9 +14,9 @@ namespace fs = std::filesystem;
 namespace glint {
 namespace {
 
-using test::run_glint;
+using test::run_glint_in;
 using test::slurp;
-using test::write_file;
+using test::write_text;
 
 fs::path scratch(const std::string& name) {
   const fs::path p = fs::path(GLINT_BINARY_DIR) / "format_cli_test" / name;
@@ -31,7 +31,7 @@ const fs::path kRoot = GLINT_SOURCE_DIR;
 std::vector<float> render_pixels(const fs::path& dir, const std::string& scene,
                                  const std::string& out) {
   const test::GlintRun r =
-      run_glint(dir, "render -q --bit-depth 32 -o '" + out + "' '" + scene + "'");
+      run_glint_in(dir, "render -q --bit-depth 32 -o '" + out + "' '" + scene + "'");
   EXPECT_EQ(r.code, 0) << scene << "\n" << r.err;
   if (r.code != 0) return {};
   const FloatImage img = io::read_image((dir / out).string());
@@ -61,8 +61,8 @@ const char* kCanonical =
 
 TEST(FormatCli, PrintsTheCanonicalLayout) {
   const fs::path d = scratch("print");
-  write_file(d / "s.glint", kMessy);
-  const test::GlintRun r = run_glint(d, "format s.glint");
+  write_text(d / "s.glint", kMessy);
+  const test::GlintRun r = run_glint_in(d, "format s.glint");
   EXPECT_EQ(r.code, 0) << r.err;
   EXPECT_EQ(r.out, kCanonical);
   EXPECT_EQ(r.err, "");
@@ -71,12 +71,12 @@ TEST(FormatCli, PrintsTheCanonicalLayout) {
 
 TEST(FormatCli, CheckNamesFilesNotInCanonicalLayout) {
   const fs::path d = scratch("check");
-  write_file(d / "messy.glint", kMessy);
-  write_file(d / "tidy.glint", kCanonical);
-  test::GlintRun r = run_glint(d, "format --check tidy.glint");
+  write_text(d / "messy.glint", kMessy);
+  write_text(d / "tidy.glint", kCanonical);
+  test::GlintRun r = run_glint_in(d, "format --check tidy.glint");
   EXPECT_EQ(r.code, 0);
   EXPECT_EQ(r.out, "");
-  r = run_glint(d, "format --check tidy.glint messy.glint");
+  r = run_glint_in(d, "format --check tidy.glint messy.glint");
   EXPECT_EQ(r.code, 1);
   EXPECT_EQ(r.out, "messy.glint\n");
   EXPECT_EQ(r.err, "");
@@ -84,10 +84,10 @@ TEST(FormatCli, CheckNamesFilesNotInCanonicalLayout) {
 
 TEST(FormatCli, InPlaceRewritesOnlyWhatIsNotCanonical) {
   const fs::path d = scratch("inplace");
-  write_file(d / "messy.glint", kMessy);
-  write_file(d / "tidy.glint", kCanonical);
+  write_text(d / "messy.glint", kMessy);
+  write_text(d / "tidy.glint", kCanonical);
   const auto tidy_time = fs::last_write_time(d / "tidy.glint");
-  const test::GlintRun r = run_glint(d, "format -i messy.glint tidy.glint");
+  const test::GlintRun r = run_glint_in(d, "format -i messy.glint tidy.glint");
   EXPECT_EQ(r.code, 0) << r.err;
   EXPECT_EQ(r.out, "");
   EXPECT_EQ(slurp(d / "messy.glint"), kCanonical);
@@ -96,13 +96,13 @@ TEST(FormatCli, InPlaceRewritesOnlyWhatIsNotCanonical) {
   size_t files = 0;
   for ([[maybe_unused]] const auto& e : fs::directory_iterator(d)) ++files;
   EXPECT_EQ(files, 2u);
-  EXPECT_EQ(run_glint(d, "format --check messy.glint").code, 0);
+  EXPECT_EQ(run_glint_in(d, "format --check messy.glint").code, 0);
 }
 
 TEST(FormatCli, ASyntaxErrorIsReportedAndNothingIsFormatted) {
   const fs::path d = scratch("error");
-  write_file(d / "bad.glint", "glint 1\nobject o { cube 1 scale 2 2 }\n");
-  const test::GlintRun r = run_glint(d, "format -i bad.glint");
+  write_text(d / "bad.glint", "glint 1\nobject o { cube 1 scale 2 2 }\n");
+  const test::GlintRun r = run_glint_in(d, "format -i bad.glint");
   EXPECT_EQ(r.code, 2);
   EXPECT_EQ(r.out, "");
   EXPECT_EQ(r.err,
@@ -115,26 +115,26 @@ TEST(FormatCli, ASyntaxErrorIsReportedAndNothingIsFormatted) {
 
 TEST(FormatCli, UsageErrorsExitTwo) {
   const fs::path d = scratch("usage");
-  write_file(d / "a.glint", kCanonical);
-  write_file(d / "b.glint", kCanonical);
-  test::GlintRun r = run_glint(d, "format a.glint b.glint");
+  write_text(d / "a.glint", kCanonical);
+  write_text(d / "b.glint", kCanonical);
+  test::GlintRun r = run_glint_in(d, "format a.glint b.glint");
   EXPECT_EQ(r.code, 2);
   EXPECT_EQ(r.err,
             "glint: error: format prints one scene, and 2 were given\n"
             "hint: use --check or -i for several files\n");
-  EXPECT_EQ(run_glint(d, "format --check -i a.glint").code, 2);
-  r = run_glint(kRoot, "format tests/data/gltf/Box/Box.glb");
+  EXPECT_EQ(run_glint_in(d, "format --check -i a.glint").code, 2);
+  r = run_glint_in(kRoot, "format tests/data/gltf/Box/Box.glb");
   EXPECT_EQ(r.code, 2);
   EXPECT_EQ(r.err,
             "glint: error: \"tests/data/gltf/Box/Box.glb\" is a glTF file, not a glint scene\n");
-  r = run_glint(kRoot, "expand tests/data/gltf/Box/Box.glb");
+  r = run_glint_in(kRoot, "expand tests/data/gltf/Box/Box.glb");
   EXPECT_EQ(r.code, 2);
   EXPECT_EQ(r.err.rfind("glint: error: \"tests/data/gltf/Box/Box.glb\" is a glTF file, not a "
                         "glint scene\n",
                         0),
             0u)
       << r.err;
-  r = run_glint(d, "format missing.glint");
+  r = run_glint_in(d, "format missing.glint");
   EXPECT_EQ(r.code, 2);
   EXPECT_EQ(r.err.rfind("glint: error: cannot read scene file \"missing.glint\"", 0), 0u) << r.err;
 }
@@ -144,12 +144,12 @@ TEST(FormatCli, FormattedExamplesRenderTheSame) {
   const fs::path d = scratch("render_formatted");
   for (const char* name : {"shading_models.glint", "spot_ball.glint", "npr_cel.glint"}) {
     SCOPED_TRACE(name);
-    const test::GlintRun f = run_glint(kRoot / "examples", std::string("format ") + name);
+    const test::GlintRun f = run_glint_in(kRoot / "examples", std::string("format ") + name);
     ASSERT_EQ(f.code, 0) << f.err;
     // Next to the original, so that its includes resolve the same way.
     const fs::path formatted =
         kRoot / "examples" / (".formatted-" + std::to_string(getpid()) + name);
-    write_file(formatted, f.out);
+    write_text(formatted, f.out);
     const std::vector<float> a = render_pixels(kRoot / "examples", name, (d / "a.exr").string());
     const std::vector<float> b =
         render_pixels(kRoot / "examples", formatted.filename().string(), (d / "b.exr").string());
@@ -238,15 +238,15 @@ const char* kExpanded =
 
 TEST(ExpandCli, WritesOutIncludesParamsExpressionsAndRepeats) {
   const fs::path d = scratch("expand");
-  write_file(d / "inc" / "mats.glint", kIncluded);
-  write_file(d / "scene.glint", kScene);
-  const test::GlintRun r = run_glint(d, "expand scene.glint");
+  write_text(d / "inc" / "mats.glint", kIncluded);
+  write_text(d / "scene.glint", kScene);
+  const test::GlintRun r = run_glint_in(d, "expand scene.glint");
   EXPECT_EQ(r.code, 0) << r.err;
   EXPECT_EQ(r.err, "");
   EXPECT_EQ(r.out, kExpanded);
   // The expansion is self-contained, already canonical, and renders the same pixels.
-  write_file(d / "expanded.glint", r.out);
-  EXPECT_EQ(run_glint(d, "format --check expanded.glint").code, 0);
+  write_text(d / "expanded.glint", r.out);
+  EXPECT_EQ(run_glint_in(d, "format --check expanded.glint").code, 0);
   const std::vector<float> a = render_pixels(d, "scene.glint", "a.exr");
   const std::vector<float> b = render_pixels(d, "expanded.glint", "b.exr");
   ASSERT_EQ(a.size(), 40u * 30u * 4u);
@@ -255,11 +255,11 @@ TEST(ExpandCli, WritesOutIncludesParamsExpressionsAndRepeats) {
 
 TEST(ExpandCli, SetAndIncludeDirectories) {
   const fs::path d = scratch("expand_set");
-  write_file(d / "lib" / "mats.glint", kIncluded);
-  write_file(d / "scene.glint",
+  write_text(d / "lib" / "mats.glint", kIncluded);
+  write_text(d / "scene.glint",
              "glint 1\nparam shine = 2\ninclude \"mats.glint\"\n"
              "object o { cube 1  material base }\n");
-  const test::GlintRun r = run_glint(d, "expand scene.glint -I lib --set shine=2^5");
+  const test::GlintRun r = run_glint_in(d, "expand scene.glint -I lib --set shine=2^5");
   EXPECT_EQ(r.code, 0) << r.err;
   EXPECT_EQ(r.out,
             "glint 1\n"
@@ -275,14 +275,14 @@ TEST(ExpandCli, SetAndIncludeDirectories) {
 
 TEST(ExpandCli, ASceneErrorIsReportedAsCheckReportsIt) {
   const fs::path d = scratch("expand_error");
-  write_file(d / "bad.glint", "glint 1\nparam a = 1\nobject o { cube $b }\n");
-  const test::GlintRun r = run_glint(d, "expand bad.glint");
-  const test::GlintRun c = run_glint(d, "check -q bad.glint");
+  write_text(d / "bad.glint", "glint 1\nparam a = 1\nobject o { cube $b }\n");
+  const test::GlintRun r = run_glint_in(d, "expand bad.glint");
+  const test::GlintRun c = run_glint_in(d, "check -q bad.glint");
   EXPECT_EQ(r.code, 2);
   EXPECT_EQ(r.out, "");
   EXPECT_EQ(r.err, c.err);
   EXPECT_NE(r.err.find("error: undefined parameter \"$b\""), std::string::npos) << r.err;
-  EXPECT_EQ(run_glint(d, "expand bad.glint --set nope").code, 2);
+  EXPECT_EQ(run_glint_in(d, "expand bad.glint --set nope").code, 2);
 }
 
 // A path spelled in an included file is relative to that file; written out in the main file
@@ -291,15 +291,15 @@ TEST(ExpandCli, PathsOfIncludedFilesAreRebased) {
   const fs::path d = scratch("expand_paths");
   fs::create_directories(d / "inc" / "models");
   fs::copy_file(kRoot / "tests/data/gltf/Box/Box.glb", d / "inc" / "models" / "box.glb");
-  write_file(d / "inc" / "model.glint", "glint 1\ngltf box \"models/box.glb\" { scale 2 }\n");
-  write_file(d / "scene.glint",
+  write_text(d / "inc" / "model.glint", "glint 1\ngltf box \"models/box.glb\" { scale 2 }\n");
+  write_text(d / "scene.glint",
              "glint 1\nimage { size 24 16 }\ncamera { position [2 2 3]  look_at [0 0 0] }\n"
              "light key directional { direction [-1 -1 -1] }\ninclude \"inc/model.glint\"\n");
-  const test::GlintRun r = run_glint(d, "expand scene.glint");
+  const test::GlintRun r = run_glint_in(d, "expand scene.glint");
   EXPECT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.out.find("gltf box \"inc/models/box.glb\" {\n  scale 2\n}\n"), std::string::npos)
       << r.out;
-  write_file(d / "expanded.glint", r.out);
+  write_text(d / "expanded.glint", r.out);
   EXPECT_TRUE(render_pixels(d, "scene.glint", "a.exr") ==
               render_pixels(d, "expanded.glint", "b.exr"));
 }
@@ -312,9 +312,9 @@ TEST(ExpandCli, ExpandedScenesRenderTheSame) {
        {"examples/shading_models.glint", "examples/spot_ball.glint", "tests/spec/repeat.glint",
         "tests/spec/light_links.glint", "tests/spec/arithmetic.glint"}) {
     SCOPED_TRACE(name);
-    const test::GlintRun e = run_glint(kRoot, std::string("expand ") + name);
+    const test::GlintRun e = run_glint_in(kRoot, std::string("expand ") + name);
     ASSERT_EQ(e.code, 0) << e.err;
-    write_file(d / "expanded.glint", e.out);
+    write_text(d / "expanded.glint", e.out);
     const std::vector<float> a = render_pixels(kRoot, name, (d / "a.exr").string());
     const std::vector<float> b = render_pixels(d, "expanded.glint", "b.exr");
     ASSERT_FALSE(a.empty());
