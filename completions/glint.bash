@@ -6,7 +6,7 @@ _glint() {
   COMPREPLY=()
   cur="${COMP_WORDS[COMP_CWORD]}"
   prev="${COMP_WORDS[COMP_CWORD-1]}"
-  local commands="render batch sweep check deps serve help"
+  local commands="render batch sweep check deps serve format expand help"
   local scene_flags="--set -I --include-dir --werror --allow-outside --max-includes
     --max-source-bytes --max-expression-work --max-triangles"
   local render_flags="$scene_flags --threads --ocio --display --view --colorspace --bit-depth
@@ -48,6 +48,8 @@ _glint() {
     check) flags="$scene_flags --ocio -q --quiet" ;;
     deps) flags="--set" ;;
     serve) flags="--port --bind --open --ocio --display --view --threads" ;;
+    format) flags="--check -i --in-place" ;;
+    expand) flags="$scene_flags" ;;
     help) COMPREPLY=($(compgen -W "$commands" -- "$cur")); return 0 ;;
     *) return 0 ;;
   esac

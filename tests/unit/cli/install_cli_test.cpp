@@ -18,7 +18,8 @@ namespace {
 
 using test::run_glint;
 
-const char* kCommands[] = {"render", "batch", "sweep", "check", "deps", "serve"};
+const char* kCommands[] = {"render", "batch", "sweep",  "check",
+                           "deps",   "serve", "format", "expand"};
 
 // The long flags a command's --help lists.
 std::set<std::string> long_flags(const std::string& command, const fs::path& cwd) {
