@@ -1,11 +1,14 @@
-// Writes images: validates and packs the pixels, then hands them to the OpenImageIO module
-// (io/oiio_module.h, loaded on the first write) to encode into a temporary file. The module's
+// Writes images: validates and packs the pixels, hands them to the OpenImageIO module
+// (io/oiio_module.h, loaded on the first write) to encode in memory, then writes the bytes
+// itself into a temporary file and renames it: no OIIO writer ever touches the file, so a
+// full disk is a write() error here and never libjpeg's exit(1). The module's
 // reason strings become diagnostics here (the throwing write_image gives glint::Error for tools
 // and tests).
 #include "glint/io/image_writer.h"
 
 #include <fcntl.h>
 #include <signal.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -315,6 +318,45 @@ const char* to_string(PixelType type) {
 
 namespace {
 
+// Why `path` may not be written, or empty: a symbolic link is refused, dangling or not. The
+// rename would replace the link by the file (losing the link), and writing through it would
+// put a scene's output wherever the link points, outside the folder it is confined to. The
+// rename itself never follows a link, so a link made after this check is replaced, never
+// written through.
+std::string destination_problem(const std::string& path) {
+  struct stat st {};
+  if (::lstat(path.c_str(), &st) != 0 || !S_ISLNK(st.st_mode)) return {};
+  std::error_code ec;
+  const fs::path target = fs::read_symlink(path, ec);
+  return "it is a symbolic link" + (ec ? std::string() : " (to " + quoted(target.string()) + ")") +
+         "; glint does not write through or replace links: write to the target, or remove the "
+         "link";
+}
+
+// Writes `size` bytes to a temporary file next to `path` and renames it onto `path`; returns
+// why not (the temporary file is removed then), or empty.
+std::string write_bytes(const std::string& path, const void* data, size_t size) {
+  if (std::string reason = destination_problem(path); !reason.empty()) return reason;
+  TempFile tmp;
+  if (std::string reason = tmp.create(path); !reason.empty()) return reason;
+  const int fd = ::open(tmp.path().c_str(), O_WRONLY | O_TRUNC | O_CLOEXEC);
+  if (fd < 0) return std::generic_category().message(errno);
+  const char* bytes = static_cast<const char*>(data);
+  size_t done = 0;
+  while (done < size) {
+    const ssize_t n = ::write(fd, bytes + done, size - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) {
+      const int err = errno;
+      ::close(fd);
+      return std::generic_category().message(err);
+    }
+    done += size_t(n);
+  }
+  if (::close(fd) != 0) return std::generic_category().message(errno);
+  return commit(tmp, path);
+}
+
 // Writes the file; returns why it could not ("cannot write PATH: " follows), or empty.
 std::string write_file(const std::string& path, const FloatImage& img,
                        const WriteOptions& options) {
@@ -370,30 +412,9 @@ std::string write_file(const std::string& path, const FloatImage& img,
   std::string why;
   const OiioModule* oiio = oiio_module(why);
   if (oiio == nullptr) return why;
-  TempFile tmp;
-  if (std::string reason = tmp.create(path); !reason.empty()) return reason;
-  if (std::string reason = oiio->write(tmp.path(), block); !reason.empty()) return reason;
-  return commit(tmp, path);
-}
-
-std::string write_bytes(const std::string& path, const std::string& bytes) {
-  TempFile tmp;
-  if (std::string reason = tmp.create(path); !reason.empty()) return reason;
-  const int fd = ::open(tmp.path().c_str(), O_WRONLY | O_TRUNC | O_CLOEXEC);
-  if (fd < 0) return std::generic_category().message(errno);
-  size_t done = 0;
-  while (done < bytes.size()) {
-    const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
-    if (n < 0 && errno == EINTR) continue;
-    if (n < 0) {
-      const int err = errno;
-      ::close(fd);
-      return std::generic_category().message(err);
-    }
-    done += size_t(n);
-  }
-  if (::close(fd) != 0) return std::generic_category().message(errno);
-  return commit(tmp, path);
+  std::vector<unsigned char> bytes;
+  if (std::string reason = oiio->encode(path, block, bytes); !reason.empty()) return reason;
+  return write_bytes(path, bytes.data(), bytes.size());
 }
 
 }  // namespace
@@ -413,7 +434,7 @@ void write_image(const std::string& path, const FloatImage& img, const WriteOpti
 
 bool write_file_atomic(const std::string& path, const std::string& bytes, Diagnostics& diags,
                        FileLoc loc) {
-  const std::string reason = write_bytes(path, bytes);
+  const std::string reason = write_bytes(path, bytes.data(), bytes.size());
   if (reason.empty()) return true;
   diags.error(loc, "cannot write " + quoted(path) + ": " + reason);
   return false;

@@ -36,13 +36,17 @@ struct TextExtent {
 };
 
 // Bumped whenever OiioModule or a type it passes changes.
-inline constexpr std::uint32_t kOiioModuleAbi = 1;
+inline constexpr std::uint32_t kOiioModuleAbi = 2;
 
 struct OiioModule {
   std::uint32_t abi = 0;   // kOiioModuleAbi of the module's build
   std::uint32_t size = 0;  // sizeof(OiioModule) of the module's build
-  // Writes `block` to `path`, the format from its extension; returns why not, or empty.
-  std::string (*write)(const std::string& path, const PixelBlock& block) = nullptr;
+  // Encodes `block` into `bytes` in memory (OIIO's "oiio:ioproxy"), the format from the
+  // extension of `path`, which is only named, never opened; returns why not, or empty. No
+  // encoder touches a file, so none can fail on a full disk: libjpeg's default error handler
+  // calls exit(1) on a failed write, and io/ writes the bytes itself (image_writer.cpp).
+  std::string (*encode)(const std::string& path, const PixelBlock& block,
+                        std::vector<unsigned char>& bytes) = nullptr;
   // The header of `path`; false with the reason in `why`.
   bool (*read_info)(const std::string& path, ImageFileInfo& info, std::string& why) = nullptr;
   // Channels [0, min(channels, the file's)) as float (all of them when channels < 0); false

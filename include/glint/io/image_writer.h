@@ -1,8 +1,9 @@
 // Writes image files with OpenImageIO (io/image_reader.h reads them). The format comes from the
 // extension: EXR keeps every channel as half or float; PNG, TIFF and JPEG get the R, G, B channels
-// only, quantised like OIIO does (NaN -> 0, else clamp(roundf(x * max))). Writes are atomic: a
-// temporary file in the destination's directory, then a rename. Does not colour-convert; pixels are
-// written as given.
+// only, quantised like OIIO does (NaN -> 0, else clamp(roundf(x * max))). OIIO encodes in memory;
+// the bytes are written here, atomically: a temporary file in the destination's directory, then
+// a rename. A destination that is a symbolic link (dangling or not) is refused, never replaced
+// or written through. Does not colour-convert; pixels are written as given.
 #pragma once
 
 #include <optional>

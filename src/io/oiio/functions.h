@@ -10,7 +10,8 @@
 namespace glint::io::oiio {
 
 // image_file.cpp
-std::string write(const std::string& path, const PixelBlock& block);
+std::string encode(const std::string& path, const PixelBlock& block,
+                   std::vector<unsigned char>& bytes);
 bool read_info(const std::string& path, ImageFileInfo& info, std::string& why);
 bool read(const std::string& path, int channels, FloatImage& img, std::string& why);
 

@@ -1,7 +1,8 @@
-// The OpenImageIO module's image files (io/oiio/functions.h): writes a PixelBlock that io/
-// prepared, reads headers and pixels. OIIO's bool + geterror() become a reason string here; io/
-// turns reasons into diagnostics or glint::Error. Built into libglint_oiio.so, never into the
-// static io/ library.
+// The OpenImageIO module's image files (io/oiio/functions.h): encodes a PixelBlock that io/
+// prepared into memory, reads headers and pixels. OIIO's bool + geterror() become a reason string
+// here; io/ turns reasons into diagnostics or glint::Error. Built into libglint_oiio.so, never into
+// the static io/ library.
+#include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
 
 #include <memory>
@@ -52,7 +53,8 @@ ImageFileInfo info_of(const OIIO::ImageSpec& spec) {
 
 namespace oiio {
 
-std::string write(const std::string& path, const PixelBlock& block) {
+std::string encode(const std::string& path, const PixelBlock& block,
+                   std::vector<unsigned char>& bytes) {
   OIIO::ImageSpec spec(block.width, block.height, int(block.channel_names.size()),
                        oiio_type(block.file_type));
   spec.channelnames = block.channel_names;
@@ -61,6 +63,11 @@ std::string write(const std::string& path, const PixelBlock& block) {
   for (const auto& [key, value] : block.attributes) spec.attribute(key, value);
   auto out = OIIO::ImageOutput::create(path);
   if (!out) return oiio_error(out.get());
+  if (!out->supports("ioproxy")) return "OpenImageIO cannot encode " + path + " in memory";
+  bytes.clear();
+  OIIO::Filesystem::IOVecOutput memory(bytes);
+  void* proxy = &memory;
+  spec.attribute("oiio:ioproxy", OIIO::TypeDesc::PTR, &proxy);
   if (!out->open(path, spec)) return oiio_error(out.get());
   const bool wrote = out->write_image(oiio_type(block.data_type), block.data);
   const bool closed = out->close();

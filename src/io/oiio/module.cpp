@@ -5,7 +5,7 @@ namespace glint::io {
 
 namespace {
 
-constexpr OiioModule kModule{kOiioModuleAbi,   sizeof(OiioModule), &oiio::write,
+constexpr OiioModule kModule{kOiioModuleAbi,   sizeof(OiioModule), &oiio::encode,
                              &oiio::read_info, &oiio::read,        &oiio::resize,
                              &oiio::text_size, &oiio::render_text};
 
