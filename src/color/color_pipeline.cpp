@@ -4,16 +4,24 @@
 
 #include <OpenColorIO/OpenColorIO.h>
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <algorithm>
 #include <cctype>
+#include <cerrno>
+#include <cstdint>
 #include <filesystem>
 #include <sstream>
+#include <system_error>
 #include <utility>
 
 #include "glint/core/diagnostic.h"
 #include "glint/core/error.h"
 
 namespace OCIO = OCIO_NAMESPACE;
+namespace fs = std::filesystem;
 
 namespace glint::color {
 
@@ -25,6 +33,8 @@ constexpr const char* kLinearRec709 = "Linear Rec.709 (sRGB)";
 constexpr const char* kLinearRec709Alias = "lin_rec709";
 // Pixels handed to OCIO per call in apply(FloatImage&): bounds the gather buffer.
 constexpr size_t kApplyChunkPixels = 4096;
+// Largest config file read: the ASWF studio config is about 200 KB; LUTs are separate files.
+constexpr uint64_t kMaxConfigBytes = uint64_t(16) << 20;
 
 std::string lower(std::string s) {
   for (char& c : s) c = char(std::tolower(static_cast<unsigned char>(c)));
@@ -199,6 +209,39 @@ OCIO::ConstConfigRcPtr build_embedded_config() {
   return cfg;
 }
 
+// Reads the config file at `path` into `text`; returns why it could not, or empty. Opened
+// without blocking (a FIFO does not wait for a writer) and checked on the opened descriptor,
+// so the file checked is the file read: a FIFO, a device or a folder is refused, never read.
+std::string read_config_text(const std::string& path, std::string& text) {
+  const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC | O_NOCTTY);
+  if (fd < 0) return errno == ENOENT ? "no such file" : std::generic_category().message(errno);
+  struct Closer {
+    int fd;
+    ~Closer() { ::close(fd); }
+  } closer{fd};
+  struct stat st {};
+  if (::fstat(fd, &st) != 0) return std::generic_category().message(errno);
+  if (!S_ISREG(st.st_mode)) {
+    return S_ISDIR(st.st_mode) ? "not a regular file (a directory)" : "not a regular file";
+  }
+  if (uint64_t(st.st_size) > kMaxConfigBytes) {
+    return std::to_string(st.st_size) + " bytes, more than an OCIO config may have (" +
+           std::to_string(kMaxConfigBytes) + ")";
+  }
+  text.clear();
+  char buffer[65536];
+  for (;;) {
+    const ssize_t n = ::read(fd, buffer, sizeof buffer);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) return std::generic_category().message(errno);
+    if (n == 0) return {};
+    if (text.size() + size_t(n) > kMaxConfigBytes) {
+      return "more than " + std::to_string(kMaxConfigBytes) + " bytes (it grew while read)";
+    }
+    text.append(buffer, size_t(n));
+  }
+}
+
 }  // namespace
 
 struct ColorPipeline::Impl {
@@ -229,13 +272,16 @@ ColorPipeline ColorPipeline::open(const std::string& config_path, const std::str
   const std::string where =
       "OCIO config \"" + p.m_path + "\"" + (config_path.empty() ? " (from $OCIO)" : "");
 
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(p.m_path, ec)) {
-    throw Error("cannot load " + where + ": " +
-                (std::filesystem::exists(p.m_path, ec) ? "not a regular file" : "no such file"));
+  std::string text;
+  if (std::string why = read_config_text(p.m_path, text); !why.empty()) {
+    throw Error("cannot load " + where + ": " + why);
   }
   try {
-    auto cfg = OCIO::Config::CreateFromFile(p.m_path.c_str());
+    std::istringstream stream(text);
+    auto cfg = OCIO::Config::CreateFromStream(stream)->createEditableCopy();
+    // What CreateFromFile would set: search paths and LUTs resolve from the config's folder.
+    const fs::path folder = fs::absolute(fs::path(p.m_path)).parent_path();
+    cfg->setWorkingDir(folder.c_str());
     cfg->validate();
     p.m_impl = std::make_shared<const Impl>(Impl{cfg});
   } catch (const OCIO::Exception& e) {
