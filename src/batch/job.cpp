@@ -66,6 +66,8 @@ class Runner {
     scene::LoadOptions options = m_job.limits;
     options.overrides = m_job.overrides;
     options.include_dirs = m_job.include_dirs;
+    // check and deps report what a render would, without tessellating up to the budget.
+    options.make_meshes = m_job.mode == JobMode::render;
     Diagnostics loaded;
     std::optional<Scene> scene =
         m_job.scene_text ? scene::load_scene_text(m_job.scene_path, *m_job.scene_text, options,

@@ -248,6 +248,17 @@ Mesh heightfield(int subdiv, const std::function<float(float, float)>& f) {
   return finish(std::move(m));
 }
 
+void heightfield_grid(int subdiv, const std::function<void(float, float)>& visit) {
+  const int n = std::clamp(subdiv, 1, kMaxGridSubdiv);
+  // append_grid's vertex (i, j) with heightfield's corner and axes.
+  const dvec3 c{-1, 0, -1}, u{0, 0, 2}, v{2, 0, 0};
+  for (int i = 0; i <= n; ++i)
+    for (int j = 0; j <= n; ++j) {
+      const vec3 p(c + u * (double(i) / n) + v * (double(j) / n));
+      visit(p.x, p.z);
+    }
+}
+
 Mesh heightfield(const std::vector<float>& heights, int width, int height) {
   Mesh m;
   if (width < 2 || height < 2 || heights.size() < size_t(width) * size_t(height)) return m;

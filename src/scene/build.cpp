@@ -12,11 +12,17 @@ namespace glint::scene {
 
 std::shared_ptr<const geom::Mesh> BuildContext::cached(const std::string& key,
                                                        const std::function<geom::Mesh()>& make) {
+  if (!options.make_meshes) return unmade();
   auto it = meshes.find(key);
   if (it != meshes.end()) return it->second;
   auto mesh = std::make_shared<const geom::Mesh>(make());
   meshes.emplace(key, mesh);
   return mesh;
+}
+
+std::shared_ptr<const geom::Mesh> BuildContext::unmade() {
+  if (!unmade_mesh) unmade_mesh = std::make_shared<const geom::Mesh>();
+  return unmade_mesh;
 }
 
 std::optional<ast::Value> BuildContext::header_value(const ast::Entry& e, size_t i) {

@@ -97,9 +97,13 @@ struct BuildContext {
                   std::string_view what);
 
   // The mesh stored under `key`, made by `make` the first time: identical geometry is
-  // tessellated and stored once.
+  // tessellated and stored once. Without LoadOptions::make_meshes, `make` is not called and
+  // the mesh is unmade().
   std::shared_ptr<const geom::Mesh> cached(const std::string& key,
                                            const std::function<geom::Mesh()>& make);
+  // The one empty mesh that stands for every mesh a load without LoadOptions::make_meshes
+  // validated and did not make.
+  std::shared_ptr<const geom::Mesh> unmade();
 
   // Adds the `triangles` geometry `g` will make to the frame's count, before it is made.
   // False when the frame is over its budget: an error at `g` the first time, and after it
@@ -123,8 +127,9 @@ struct BuildContext {
   std::map<size_t, LineKeys> object_lines;  // by index into Scene::objects
   std::map<const geom::Mesh*, std::shared_ptr<const geom::Adjacency>> adjacencies;
   std::map<std::string, std::shared_ptr<const geom::Mesh>> meshes;
-  std::map<std::string, FileLoc> gltf_names;   // gltf entries
-  std::map<std::string, Camera> gltf_cameras;  // "NAME/CAMERA" of every gltf entry
+  std::shared_ptr<const geom::Mesh> unmade_mesh;  // made on the first unmade()
+  std::map<std::string, FileLoc> gltf_names;      // gltf entries
+  std::map<std::string, Camera> gltf_cameras;     // "NAME/CAMERA" of every gltf entry
   std::optional<PendingCamera> gltf_camera;
   uint64_t frame_triangles = 0;
   bool reported_frame_budget = false;

@@ -161,6 +161,7 @@ std::shared_ptr<const geom::Mesh> build_mesh(const ast::Entry& g, bool flat, Bui
                   "remove it, or choose a smooth shading model (gouraud, phong, ...)");
     }
   }
+  if (!cx.options.make_meshes) return cx.unmade();
   return std::make_shared<const geom::Mesh>(geom::triangle_mesh(
       std::move(*positions), std::move(*idx), normals ? std::move(*normals) : std::vector<vec3>{},
       weighting, float(crease)));

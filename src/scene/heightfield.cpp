@@ -47,12 +47,19 @@ std::shared_ptr<const geom::Mesh> expression_heightfield(const ast::Entry& g, co
   cx.expression_work += work;
   std::optional<std::pair<float, float>> bad_at;  // the first vertex without a finite height
   double bad_value = 0.0;
-  geom::Mesh mesh = geom::heightfield(n, [&](float x, float z) {
+  const auto height = [&](float x, float z) {
     const double y = expr->evaluate(x, z);
     if (std::isfinite(float(y))) return float(y);
     if (!bad_at) bad_at.emplace(x, z), bad_value = y;
     return 0.0f;
-  });
+  };
+  // Unmade, the heights are still evaluated at the same vertices, for the same errors.
+  geom::Mesh mesh;
+  if (cx.options.make_meshes) {
+    mesh = geom::heightfield(n, height);
+  } else {
+    geom::heightfield_grid(n, [&](float x, float z) { height(x, z); });
+  }
   if (bad_at) {
     cx.diags.error(v.loc,
                    fmt::format("height expression is {} at x = {}, z = {}",
@@ -67,6 +74,7 @@ std::shared_ptr<const geom::Mesh> expression_heightfield(const ast::Entry& g, co
                    "values out of their domain, and division by zero)");
     return nullptr;
   }
+  if (!cx.options.make_meshes) return cx.unmade();
   auto mesh_ptr = std::make_shared<const geom::Mesh>(std::move(mesh));
   cx.meshes.emplace(key, mesh_ptr);
   return mesh_ptr;
@@ -122,6 +130,7 @@ std::shared_ptr<const geom::Mesh> image_heightfield(const ast::Entry& g, const a
       heights[size_t(row) * size_t(img->width) + size_t(col)] = h;
     }
   }
+  if (!cx.options.make_meshes) return cx.unmade();
   auto mesh =
       std::make_shared<const geom::Mesh>(geom::heightfield(heights, img->width, img->height));
   cx.meshes.emplace(key, mesh);

@@ -70,7 +70,8 @@ void resolve_lines(BuildContext& cx) {
     }
     Object& o = cx.scene.objects[i];
     o.lines = s;
-    if (!s.any_edges() || !o.mesh) continue;
+    // Unmade meshes (glint check) are not rendered: no adjacency to build.
+    if (!s.any_edges() || !o.mesh || !cx.options.make_meshes) continue;
     // Welded, so the hard edges of a cube (split vertices) have their two faces.
     std::shared_ptr<const geom::Adjacency>& adj = cx.adjacencies[o.mesh.get()];
     if (!adj) adj = std::make_shared<const geom::Adjacency>(geom::build_adjacency(*o.mesh, true));

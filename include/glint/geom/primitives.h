@@ -64,6 +64,9 @@ Mesh torus(int major_segments, int minor_segments, float major, float minor);
 // x,z in [-1, 1]; height y = f(x, z) sampled on the plane's n×n grid (same vertex and index
 // order as plane()); normals from the grid (averaged face normals, as glref's).
 Mesh heightfield(int subdiv, const std::function<float(float, float)>& f);
+// Calls `visit(x, z)` at every grid vertex of heightfield(subdiv, f), with the same floats and
+// in the order heightfield calls f: to evaluate the heights without making the mesh.
+void heightfield_grid(int subdiv, const std::function<void(float, float)>& visit);
 // The same from a row-major image of heights (width × height samples, width along x,
 // top row = z = -1). Fewer than 2×2 samples, or a short vector, gives an empty mesh.
 Mesh heightfield(const std::vector<float>& heights, int width, int height);

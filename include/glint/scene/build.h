@@ -72,6 +72,12 @@ struct LoadOptions {
   size_t max_source_bytes = kMaxTotalSourceBytes;     // --max-source-bytes N
   uint64_t max_expression_work = kMaxExpressionWork;  // --max-expression-work N
   uint64_t max_frame_triangles = kMaxFrameTriangles;  // --max-triangles N
+  // False for `glint check` and `glint deps`: every geometry is validated and its triangles
+  // counted against the budgets, every error a render would report is reported (heightfield
+  // heights are evaluated and image heights read, glTF files loaded and imported), but no
+  // procedural, heightfield or inline mesh is made: such objects share one empty mesh. A check
+  // then takes memory for the scene's text, not for its up to kMaxFrameTriangles triangles.
+  bool make_meshes = true;
   // Lets the output block's `file` name a path outside the scene file's folder
   // (--allow-outside). Reads (includes, images) are never confined.
   bool allow_outside = false;

@@ -397,5 +397,24 @@ TEST(TriangleMesh, ComputesOrKeepsNormals) {
   EXPECT_EQ(kept.face_normals[0], vec3(0, 0, 1));
 }
 
+TEST(Primitives, HeightfieldGridVisitsTheMeshsVerticesInOrder) {
+  // glint check evaluates heights at these points instead of making the mesh: the same floats
+  // in the same order, so the first non-finite height is reported at the same x and z.
+  for (int n : {1, 3, 7}) {
+    std::vector<std::pair<float, float>> calls, visits;
+    const Mesh m = heightfield(n, [&](float x, float z) {
+      calls.emplace_back(x, z);
+      return 0.0f;
+    });
+    heightfield_grid(n, [&](float x, float z) { visits.emplace_back(x, z); });
+    ASSERT_EQ(visits.size(), size_t(n + 1) * size_t(n + 1));
+    EXPECT_EQ(visits, calls) << n;
+    for (size_t i = 0; i < visits.size(); ++i) {
+      EXPECT_EQ(visits[i].first, m.positions[i].x);
+      EXPECT_EQ(visits[i].second, m.positions[i].z);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace glint::geom
