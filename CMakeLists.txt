@@ -13,6 +13,7 @@ option(GLINT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitize
 option(GLINT_BUILD_TESTS "Build the test suite" ON)
 option(GLINT_BUILD_BENCH "Build the benchmarks" ON)
 option(GLINT_FUZZ "Build the libFuzzer targets (needs CMAKE_CXX_COMPILER=clang++-14)" OFF)
+option(GLINT_TSAN "Build with ThreadSanitizer (scripts/tsan.sh; not with GLINT_SANITIZE)" OFF)
 
 # Dependencies: Debian 12 packages (scripts/install-deps.sh). OIIO and OCIO through
 # pkg-config: their CMake configs are broken on Debian (see ../shared/reference/build.md).
@@ -38,6 +39,13 @@ if(GLINT_SANITIZE)
   target_compile_options(glint_warnings INTERFACE -fsanitize=address,undefined
                          -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
   target_link_options(glint_warnings INTERFACE -fsanitize=address,undefined)
+endif()
+if(GLINT_TSAN)
+  if(GLINT_SANITIZE OR GLINT_FUZZ)
+    message(FATAL_ERROR "GLINT_TSAN excludes GLINT_SANITIZE and GLINT_FUZZ (one runtime each)")
+  endif()
+  target_compile_options(glint_warnings INTERFACE -fsanitize=thread -fno-omit-frame-pointer -g)
+  target_link_options(glint_warnings INTERFACE -fsanitize=thread)
 endif()
 if(CMAKE_BUILD_TYPE STREQUAL "Release")
   # -march is not used: binaries must run on any x86-64 CI machine.
@@ -87,7 +95,7 @@ target_link_libraries(glint_oiio PRIVATE glint_warnings glm::glm PkgConfig::OIIO
 set_target_properties(glint_oiio PROPERTIES CXX_VISIBILITY_PRESET hidden
                       VISIBILITY_INLINES_HIDDEN ON LIBRARY_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}")
 # A sanitized module leaves the sanitizer runtime's symbols to the executable that loads it.
-if(NOT GLINT_SANITIZE AND NOT GLINT_FUZZ)
+if(NOT GLINT_SANITIZE AND NOT GLINT_FUZZ AND NOT GLINT_TSAN)
   target_link_options(glint_oiio PRIVATE -Wl,--no-undefined)  # no glint symbol left to find
 endif()
 target_compile_definitions(glint_io PRIVATE
