@@ -1,10 +1,14 @@
 // `glint check` validates without tessellating (LoadOptions::make_meshes = false): it reports
 // exactly the diagnostics a render's load reports, over the whole malformed corpus and every
 // example, and a scene at the triangle budget checks in bounded memory and time.
+#include <fcntl.h>
 #include <gtest/gtest.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <algorithm>
+#include <cstdint>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -81,22 +85,38 @@ object c { plane 4094  material { diffuse [1 1 1] } }
 object d { plane 4093  material { diffuse [1 1 1] } }
 )";
 
+// What that check may take: seconds and a small fraction of the made meshes' ~6 GB.
+constexpr unsigned kCheckSeconds = 60;
+constexpr uint64_t kCheckPeakKiB = 256 * 1024;
+
 TEST(CheckWithoutMeshes, ASceneAtTheTriangleBudgetChecksInBoundedMemory) {
   const fs::path d = fs::path(GLINT_BINARY_DIR) / "check_without_meshes_test";
   fs::create_directories(d);
   const fs::path scene = d / "at_the_budget.glint";
   std::ofstream(scene) << kAtTheBudget;
-  // 512 MiB of address space and 60 s: glint check itself needs about 14 MB here.
-  const std::string cmd = "ulimit -v 524288 && env -u OCIO timeout 60 '" + std::string(GLINT_EXE) +
-                          "' check '" + scene.string() + "' >'" + (d / "out.txt").string() +
-                          "' 2>&1";
-  const int status = std::system(("bash -c \"" + cmd + "\"").c_str());
-  std::ifstream out(d / "out.txt");
+  // Peak memory from the child's rusage, not `ulimit -v`: sanitizer builds reserve terabytes
+  // of address space. Made, these meshes take about 6 GB; glint check needs about 14 MB.
+  const fs::path out = d / "out.txt";
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    const int fd = ::open(out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    ::dup2(fd, 1);
+    ::dup2(fd, 2);
+    ::unsetenv("OCIO");
+    ::alarm(kCheckSeconds);
+    ::execl(GLINT_EXE, GLINT_EXE, "check", scene.c_str(), static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  int status = 0;
+  rusage usage{};
+  ASSERT_EQ(::wait4(pid, &status, 0, &usage), pid);
+  std::ifstream out_file(out);
   std::stringstream text;
-  text << out.rdbuf();
-  ASSERT_TRUE(WIFEXITED(status));
+  text << out_file.rdbuf();
+  ASSERT_TRUE(WIFEXITED(status)) << "killed (timed out?)";
   EXPECT_EQ(WEXITSTATUS(status), 0) << text.str();
   EXPECT_EQ(text.str(), scene.string() + ": ok\n");
+  EXPECT_LT(uint64_t(usage.ru_maxrss), kCheckPeakKiB) << "peak RSS in KiB";
 
   {
     LoadOptions options;
