@@ -198,6 +198,7 @@ class Runner {
       const OutputPlan& plan = plans[i];
       io::WriteOptions w;
       w.type = plan.type;
+      w.png_compression = m_job.png_compression;
       w.metadata = {{"glint:version", kVersion},
                     {"glint:scene", m_job.scene_path},
                     {"glint:params", params_text(scene)},

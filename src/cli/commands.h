@@ -24,6 +24,7 @@ struct RenderFlags {
   std::string ocio;
   std::string display, view, colorspace;
   int bit_depth = 0;
+  int png_compression = -1;  // --png-compression; -1: the command's default
   bool debug_layers = false;
   std::string debug_light;
   bool werror = false;                    // warnings are errors

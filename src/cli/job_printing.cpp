@@ -28,6 +28,7 @@ bool job_from_flags(const RenderFlags& f, batch::Job& job) {
   if (!parse_sets(f.sets, job.overrides)) return false;
   job.color = {f.ocio, env_ocio(), f.display, f.view, f.colorspace};
   job.bit_depth = f.bit_depth;
+  if (f.png_compression >= 0) job.png_compression = f.png_compression;
   job.debug_layers = f.debug_layers;
   job.debug_light = f.debug_light;
   job.threads = f.threads;

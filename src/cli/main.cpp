@@ -86,6 +86,11 @@ void add_render_flags(CLI::App* cmd, RenderFlags& f) {
   cs->excludes(display)->excludes(view);
   cmd->add_option("--bit-depth", f.bit_depth, "8 or 16 (PNG, TIFF); 16 or 32 (EXR)")
       ->check(CLI::IsMember({8, 16, 32}));
+  cmd->add_option("--png-compression", f.png_compression,
+                  "PNG zlib level, 0 (fastest) to 9 (smallest); the pixels are the same at "
+                  "every level (default: 6, sweep frames 1)")
+      ->type_name("LEVEL")
+      ->check(CLI::Range(0, 9));
   cmd->add_flag("--debug-layers", f.debug_layers,
                 "EXR: add ambient, diffuse, specular and emission layers");
   cmd->add_option("--debug-light", f.debug_light,

@@ -111,6 +111,7 @@ int run_sweep(const SweepArgs& args) {
   job.manifests = args.manifests;
   job.color = {f.ocio, env_ocio(), f.display, f.view, f.colorspace};
   job.bit_depth = f.bit_depth;
+  if (f.png_compression >= 0) job.png_compression = f.png_compression;
   job.threads = f.threads;
   job.jobs = args.jobs;
   job.reshade = !args.no_reshade;

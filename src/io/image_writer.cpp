@@ -75,14 +75,17 @@ const char* allowed_types(Format f) {
 
 // OIIO's float -> integer rule (fmath.h convert_type: clamp(round(x * max))), with roundf
 // rounding ties away from zero. Comparisons written so that NaN and -Inf give 0, +Inf max,
-// and no out-of-range float is converted to int.
+// and no out-of-range float is converted to int. In (0, kMax) the rounding is lround's
+// without the libm call: v - trunc(v) is exact for v < 2^23, so "fraction >= 0.5" is the tie
+// rule itself.
 template <typename T>
 T quantize(float x) {
   constexpr float kMax = float(T(~T(0)));
   const float v = x * kMax;
   if (!(v > 0.f)) return 0;
   if (v >= kMax) return T(~T(0));
-  return T(std::lround(v));
+  const int whole = int(v);
+  return T(whole + int(v - float(whole) >= 0.5f));
 }
 
 template <typename T>
@@ -315,6 +318,9 @@ const char* to_string(PixelType type) {
 
 namespace {
 
+// libpng's PNG_FILTER_UP: each row stored as its difference from the row above.
+constexpr int kPngUpFilter = 0x20;
+
 // Writes the file; returns why it could not ("cannot write PATH: " follows), or empty.
 std::string write_file(const std::string& path, const FloatImage& img,
                        const WriteOptions& options) {
@@ -360,6 +366,14 @@ std::string write_file(const std::string& path, const FloatImage& img,
       block.data = u16_data.data();
       block.data_type = PixelType::uint16;
     }
+  }
+  if (format == Format::png) {
+    if (options.png_compression < 0 || options.png_compression > kMaxPngCompression) {
+      return "PNG compression level " + std::to_string(options.png_compression) +
+             " is not between 0 and " + std::to_string(kMaxPngCompression);
+    }
+    block.png_level = options.png_compression;
+    if (options.png_compression < kDefaultPngCompression) block.png_filter = kPngUpFilter;
   }
   block.attributes.emplace_back("Software", std::string("glint ") + kVersion);
   for (const auto& [key, value] : options.metadata) {

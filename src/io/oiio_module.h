@@ -27,6 +27,8 @@ struct PixelBlock {
   PixelType data_type = PixelType::float32;  // of `data`: float32, uint8 or uint16
   const void* data = nullptr;                // width * height * channels, interleaved
   const char* compression = nullptr;         // OIIO's "compression" attribute, or null
+  int png_level = -1;   // PNG: zlib level 0-9 (OIIO's png:compressionLevel); -1: OIIO's default
+  int png_filter = -1;  // PNG: libpng filter mask (OIIO's png:filter); -1: libpng's adaptive
   std::vector<std::pair<std::string, std::string>> attributes;  // string attributes, in order
 };
 
@@ -36,7 +38,7 @@ struct TextExtent {
 };
 
 // Bumped whenever OiioModule or a type it passes changes.
-inline constexpr std::uint32_t kOiioModuleAbi = 1;
+inline constexpr std::uint32_t kOiioModuleAbi = 2;
 
 struct OiioModule {
   std::uint32_t abi = 0;   // kOiioModuleAbi of the module's build

@@ -14,6 +14,7 @@
 #include "glint/batch/output_plan.h"
 #include "glint/core/diagnostic.h"
 #include "glint/core/source_manager.h"
+#include "glint/io/image_writer.h"
 #include "glint/render/render.h"
 #include "glint/scene/build.h"
 
@@ -33,6 +34,7 @@ struct Job {
   std::vector<std::string> outputs;  // -o as given; empty: the output block, else SCENE.png
   ColorSettings color;
   int bit_depth = 0;  // --bit-depth; 0: the output block's, else the format's default
+  int png_compression = io::kDefaultPngCompression;  // zlib level of PNG outputs
   bool debug_layers = false;
   std::string debug_light;  // a light's name: its n.l, spot and attenuation layers too
   // Tile-pass threads (0: all). The process-wide limit is still set by main; this goes to

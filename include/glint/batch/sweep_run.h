@@ -22,6 +22,7 @@
 #include "glint/batch/sweep.h"
 #include "glint/core/diagnostic.h"
 #include "glint/core/source_manager.h"
+#include "glint/io/image_writer.h"
 #include "glint/scene/build.h"
 
 namespace glint::batch {
@@ -37,8 +38,9 @@ struct SweepJob {
   std::string sheet;          // --sheet FILE; empty: none
   std::vector<std::string> manifests;  // --manifest FILE, each .csv or .json
   ColorSettings color;
-  int bit_depth = 0;    // --bit-depth; 0: the output block's, else the format's default
-  int threads = 0;      // tile threads of each frame (0: all)
+  int bit_depth = 0;  // --bit-depth; 0: the output block's, else the format's default
+  int png_compression = io::kFastPngCompression;  // zlib level of PNG frames (not the sheet)
+  int threads = 0;                                // tile threads of each frame (0: all)
   int jobs = 1;         // frames rendered at once, 1 to kMaxConcurrentJobs
   bool reshade = true;  // false: render every frame fully (for comparisons and tests)
   bool force = false;   // render frames that are up to date too

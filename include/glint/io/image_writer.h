@@ -28,11 +28,22 @@ ImageFormat image_format(const std::string& path);
 // "PNG", "EXR", "TIFF", "JPEG", "unknown"
 const char* format_name(ImageFormat format);
 
+// PNG zlib levels, 0 (stored) to 9 (smallest); the pixels never depend on the level.
+inline constexpr int kMaxPngCompression = 9;
+// The default of `glint render`: zlib's and OIIO's own default, so files are as they were.
+inline constexpr int kDefaultPngCompression = 6;
+// The default of sweep frames: a 1080p frame encodes about 6x faster than at level 6 (with the
+// Up filter, below) for files about 25 % larger, and a sweep writes dozens of them.
+inline constexpr int kFastPngCompression = 1;
+
 struct WriteOptions {
   PixelType type = PixelType::half;
   // Stored as string attributes (EXR header attributes, PNG text chunks, TIFF/JPEG metadata).
   // "Software" is set to "glint <version>" unless given here.
   std::vector<std::pair<std::string, std::string>> metadata;
+  // PNG only. Below kDefaultPngCompression libpng is also asked for the Up filter alone instead
+  // of its adaptive choice among five filters, which costs as much as level-1 deflate itself.
+  int png_compression = kDefaultPngCompression;
 };
 
 // .png/.tif/.tiff/.jpg/.jpeg -> uint8, .exr -> half. Throws glint::Error for other extensions.

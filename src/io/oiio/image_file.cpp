@@ -58,6 +58,8 @@ std::string write(const std::string& path, const PixelBlock& block) {
   spec.channelnames = block.channel_names;
   spec.alpha_channel = block.alpha_channel;
   if (block.compression != nullptr) spec.attribute("compression", block.compression);
+  if (block.png_level >= 0) spec.attribute("png:compressionLevel", block.png_level);
+  if (block.png_filter >= 0) spec.attribute("png:filter", block.png_filter);
   for (const auto& [key, value] : block.attributes) spec.attribute(key, value);
   auto out = OIIO::ImageOutput::create(path);
   if (!out) return oiio_error(out.get());

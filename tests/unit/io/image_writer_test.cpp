@@ -469,3 +469,46 @@ TEST_F(IoTest, WriteErrorsAreDiagnosticsAtTheirLocation) {
   EXPECT_EQ(diags.items().size(), 1u);
   EXPECT_EQ(entries(), (std::vector<std::string>{"x.png"}));
 }
+
+TEST_F(IoTest, PngCompressionLevelChangesTheFileNotThePixels) {
+  // A gradient with a noisy band: every level (and the Up filter below level 6) reads back
+  // the same 8- and 16-bit codes; stored (0) is the largest file and 9 the smallest.
+  FloatImage img;
+  img.width = 97;
+  img.height = 61;
+  img.channel_names = {"R", "G", "B", "A"};
+  uint32_t seed = 12345;
+  for (int y = 0; y < img.height; ++y) {
+    for (int x = 0; x < img.width; ++x) {
+      seed = seed * 1664525u + 1013904223u;
+      const float noise = y > 20 && y < 40 ? float(seed >> 8) / float(1 << 24) : 0.0f;
+      img.pixels.insert(img.pixels.end(), {float(x) / 96.0f, float(y) / 60.0f, noise, 1.0f});
+    }
+  }
+  for (PixelType type : {PixelType::uint8, PixelType::uint16}) {
+    std::vector<size_t> sizes;
+    FloatImage first;
+    for (int level : {0, 1, 6, 9}) {
+      WriteOptions o;
+      o.type = type;
+      o.png_compression = level;
+      const std::string p = path("l" + std::to_string(level) + ".png");
+      write_image(p, img, o);
+      sizes.push_back(fs::file_size(p));
+      const FloatImage back = read_image(p);
+      if (level == 0) first = back;
+      EXPECT_TRUE(back.pixels == first.pixels) << "level " << level << " " << to_string(type);
+    }
+    EXPECT_GT(sizes[0], sizes[1]) << to_string(type);
+    EXPECT_GE(sizes[1], sizes[3]) << to_string(type);
+  }
+  WriteOptions bad;
+  bad.type = PixelType::uint8;
+  bad.png_compression = 10;
+  glint::Diagnostics diags;
+  EXPECT_FALSE(write_image(path("bad.png"), img, bad, diags));
+  ASSERT_EQ(diags.items().size(), 1u);
+  EXPECT_EQ(diags.items()[0].message, "cannot write \"" + path("bad.png") +
+                                          "\": PNG compression level 10 is not between 0 and 9");
+  EXPECT_FALSE(fs::exists(path("bad.png")));
+}
