@@ -6,6 +6,8 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cstdint>
+#include <cstring>
 #include <filesystem>
 #include <sstream>
 #include <utility>
@@ -428,17 +430,29 @@ void ColorPipeline::Processor::apply(FloatImage& image) const {
                   "\" channel");
     }
   }
+  // OCIO's CPU processor transforms each pixel on its own, so a pixel equal (bit for bit) to
+  // the one before it gets that pixel's result: runs of background are transformed once.
   const size_t stride = size_t(image.channels());
-  std::vector<float> rgb(3 * std::min(count, kApplyChunkPixels));
+  const size_t chunk = std::min(count, kApplyChunkPixels);
+  std::vector<float> rgb(3 * chunk);
+  std::vector<uint32_t> slot(chunk);  // pixel i of the chunk -> its entry in `rgb`
   for (size_t start = 0; start < count; start += kApplyChunkPixels) {
     const size_t n = std::min(kApplyChunkPixels, count - start);
     float* px = image.pixels.data() + start * stride;
+    size_t m = 0;
     for (size_t i = 0; i < n; ++i) {
-      for (int k = 0; k < 3; ++k) rgb[3 * i + size_t(k)] = px[i * stride + size_t(index[k])];
+      float in[3];
+      for (int k = 0; k < 3; ++k) in[k] = px[i * stride + size_t(index[k])];
+      if (m == 0 || std::memcmp(in, &rgb[3 * (m - 1)], sizeof in) != 0) {
+        std::memcpy(&rgb[3 * m], in, sizeof in);
+        ++m;
+      }
+      slot[i] = uint32_t(m - 1);
     }
-    apply_rgb(rgb.data(), n);
+    apply_rgb(rgb.data(), m);
     for (size_t i = 0; i < n; ++i) {
-      for (int k = 0; k < 3; ++k) px[i * stride + size_t(index[k])] = rgb[3 * i + size_t(k)];
+      for (int k = 0; k < 3; ++k)
+        px[i * stride + size_t(index[k])] = rgb[3 * size_t(slot[i]) + size_t(k)];
     }
   }
 }
