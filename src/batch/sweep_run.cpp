@@ -250,7 +250,9 @@ class SweepRunner {
   const render::RenderResult& base() {
     std::call_once(m_base_once, [&] {
       const auto t = Clock::now();
-      m_base = render::render(*m_base_scene, render_options());
+      render::RenderOptions o = render_options();
+      o.keep_weights = m_job.reshade;  // the other frames re-shade from it
+      m_base = render::render(*m_base_scene, o);
       add_time(m_result.timings.render, ms_since(t));
     });
     return m_base;
@@ -272,10 +274,13 @@ class SweepRunner {
     m_work.resize(n);
     if (m_sheet_plan) m_cells.resize(n);
     std::atomic<size_t> next{0};
+    // Each worker re-shades into its own image, frame after frame: at most `jobs` frames are
+    // in memory at once, and no frame pays for a fresh frame-sized allocation.
     const auto worker = [&] {
+      FloatImage image;
       for (size_t i = next++; i < n; i = next++) {
         try {
-          run_frame(i);
+          run_frame(i, image);
         } catch (const std::bad_alloc&) {
           m_work[i].diags.error(kNoLoc, fmt::format("frame {}: out of memory", i),
                                 "lower -j, the image size or the samples per pixel");
@@ -303,7 +308,7 @@ class SweepRunner {
     }
   }
 
-  void run_frame(size_t i) {
+  void run_frame(size_t i, FloatImage& image) {
     SweepFrameResult& r = m_result.frame_results[i];
     FrameWork& work = m_work[i];
     r.file = m_paths[i];
@@ -354,7 +359,6 @@ class SweepRunner {
       return;
     }
 
-    FloatImage image;
     const render::RenderResult& b = base();
     std::string why;
     if (i == 0) {
@@ -363,7 +367,7 @@ class SweepRunner {
       image = b.image;
     } else if (m_job.reshade && b.visible && render::can_reshade(*b.visible, scene, &why)) {
       const auto t = Clock::now();
-      image = render::reshade(*b.visible, scene, render_options());
+      render::reshade(*b.visible, scene, render_options(), image);
       add_time(m_result.timings.reshade, ms_since(t));
       r.path = FramePath::reshaded;
     } else {
@@ -377,6 +381,7 @@ class SweepRunner {
     const auto t_write = Clock::now();
     io::WriteOptions w;
     w.type = plan.type;
+    w.png_compression = m_job.png_compression;
     w.metadata = {{"glint:version", kVersion},
                   {"glint:scene", m_job.scene_path},
                   {"glint:params", params_text(scene)},

@@ -73,12 +73,6 @@ void resize_image(FloatImage& img, const Scene& scene, const RenderOptions& opti
   img.pixels.resize(size_t(img.width) * size_t(img.height) * img.channel_names.size());
 }
 
-FloatImage make_image(const Scene& scene, const RenderOptions& options) {
-  FloatImage img;
-  resize_image(img, scene, options);
-  return img;
-}
-
 // Runs `tile(x0, y0, x1, y1)` over all kTileSize² tiles in parallel.
 template <class F>
 void for_each_tile(int width, int height, F&& tile) {
@@ -130,17 +124,23 @@ void setup_pass(const Scene& scene, VisibleFrame& frame) {
 
 // tiles: one task per tile; with `rasterize`, rasterize its bin into `target` (the frame's
 // own visibility buffer) first, then shade it while it is still in cache.
+// `keep`: the frame's tile_weights to fill (one entry per tile already); `kept`: to read.
 RegionCounts tile_pass(const ShadingState& state, const VisibleFrame& frame,
                        const raster::FrameSetup* rasterize, raster::VisibilityBuffer* target,
-                       FloatImage& image) {
+                       FloatImage& image, std::vector<std::vector<vec3>>* keep = nullptr) {
   const int ts = raster::kTileSize;
+  const int tiles_x = (image.width + ts - 1) / ts;
+  const std::vector<std::vector<vec3>>* kept =
+      !keep && !frame.tile_weights.empty() ? &frame.tile_weights : nullptr;
   std::atomic<size_t> shaded{0}, covered{0};
   tbb::enumerable_thread_specific<TileScratch> scratch;
   for_each_tile(image.width, image.height, [&](int tx, int ty) {
     if (rasterize) raster::rasterize_tile(*rasterize, tx, ty, *target);
+    const size_t tile = size_t(ty) * size_t(tiles_x) + size_t(tx);
     const RegionCounts c =
         shade_region(state, frame, tx * ts, ty * ts, std::min(image.width, (tx + 1) * ts),
-                     std::min(image.height, (ty + 1) * ts), image, scratch.local());
+                     std::min(image.height, (ty + 1) * ts), image, scratch.local(),
+                     keep ? &(*keep)[tile] : nullptr, kept ? &(*kept)[tile] : nullptr);
     shaded += c.shaded;
     covered += c.covered;
   });
@@ -236,8 +236,15 @@ void render(const Scene& scene, const RenderOptions& options, RenderResult& resu
     ShadingState state;
     prepare_shading(scene, options, *frame, state);
     const auto t3 = clock::now();
+    frame->tile_weights.clear();
+    if (options.keep_weights) {
+      const int ts = raster::kTileSize;
+      frame->tile_weights.resize(size_t((result.image.width + ts - 1) / ts) *
+                                 size_t((result.image.height + ts - 1) / ts));
+    }
     const RegionCounts counts =
-        tile_pass(state, *frame, frame->setup.get(), &frame->visibility, result.image);
+        tile_pass(state, *frame, frame->setup.get(), &frame->visibility, result.image,
+                  options.keep_weights ? &frame->tile_weights : nullptr);
     const auto t4 = clock::now();
     post_passes(scene, options, *frame, result.image);
     const auto t5 = clock::now();
@@ -288,17 +295,23 @@ bool can_reshade(const VisibleFrame& visible, const Scene& b, std::string* why) 
 }
 
 FloatImage reshade(const VisibleFrame& visible, const Scene& scene, const RenderOptions& options) {
+  FloatImage image;
+  reshade(visible, scene, options, image);
+  return image;
+}
+
+void reshade(const VisibleFrame& visible, const Scene& scene, const RenderOptions& options,
+             FloatImage& image) {
   std::string why;
   if (!can_reshade(visible, scene, &why))
     throw Error("cannot re-shade from stored visibility: " + why);
-  FloatImage image = make_image(scene, options);
+  resize_image(image, scene, options);
   in_arena(options, [&] {
     ShadingState state;
     prepare_shading(scene, options, visible, state);
     tile_pass(state, visible, nullptr, nullptr, image);
     post_passes(scene, options, visible, image);
   });
-  return image;
 }
 
 }  // namespace glint::render

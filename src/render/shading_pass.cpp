@@ -208,7 +208,8 @@ void prepare_shading(const Scene& scene, const RenderOptions& options, const Vis
 }
 
 RegionCounts shade_region(const ShadingState& state, const VisibleFrame& frame, int x0, int y0,
-                          int x1, int y1, FloatImage& image, TileScratch& scratch) {
+                          int x1, int y1, FloatImage& image, TileScratch& scratch,
+                          std::vector<vec3>* keep, const std::vector<vec3>* kept) {
   RegionCounts counts;
   const raster::VisibilityBuffer& vis = frame.visibility;
   const int spp = vis.samples;
@@ -259,6 +260,9 @@ RegionCounts shade_region(const ShadingState& state, const VisibleFrame& frame, 
     }
   }
   counts.shaded = req.size();
+  if (keep) keep->resize(req.size());
+  if (kept && kept->size() != req.size())
+    throw Error("the kept interpolation weights do not match the visibility");
 
   // 2. Colours, in batches of one object and facing (one path for beauty and debug layers):
   //    decode each request into a surface point where the model or the debug layers need
@@ -297,8 +301,16 @@ RegionCounts shade_region(const ShadingState& state, const VisibleFrame& frame, 
       const Request& r = req[i + k];
       const uint32_t t = r.id & raster::kTriangleIdMask;
       const uint32_t* idx = &frame.indices[3 * size_t(t)];
+      // Every use of b is interpolate()'s float(b.x), ..., so float weights kept from an
+      // earlier pass give the same points and colours. They are kept for every model's
+      // requests: a later frame may shade the object with a model that interpolates.
       glm::dvec3 b(1.0 / 3.0);
-      if (needs_barycentrics(fetch)) b = barycentrics(frame, t, r.pos, width, height);
+      if (kept) {
+        b = glm::dvec3((*kept)[i + k]);
+      } else if (keep || needs_barycentrics(fetch)) {
+        b = barycentrics(frame, t, r.pos, width, height);
+      }
+      if (keep) (*keep)[i + k] = vec3(b);
       if (points) {
         const SurfacePoint s = surface_point(frame, fetch, t, idx, b, back);
         pts.px[k] = s.p.x, pts.py[k] = s.p.y, pts.pz[k] = s.p.z;

@@ -95,8 +95,12 @@ struct RegionCounts {
   size_t covered = 0;
 };
 
-// Shades and resolves the pixels of [x0, x1) × [y0, y1) into `image`.
+// Shades and resolves the pixels of [x0, x1) × [y0, y1) into `image`. `keep`: store the
+// region's interpolation weights there (VisibleFrame::tile_weights); `kept`: read them from
+// there instead of computing them (the same numbers, so the same image).
 RegionCounts shade_region(const ShadingState& state, const VisibleFrame& frame, int x0, int y0,
-                          int x1, int y1, FloatImage& image, TileScratch& scratch);
+                          int x1, int y1, FloatImage& image, TileScratch& scratch,
+                          std::vector<vec3>* keep = nullptr,
+                          const std::vector<vec3>* kept = nullptr);
 
 }  // namespace glint::render

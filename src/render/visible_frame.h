@@ -54,6 +54,9 @@ class VisibleFrame {
   FrameVector<uint32_t> indices;          // frame-wide vertex indices, 3 per triangle
   FrameVector<uint32_t> triangle_object;  // per triangle: index into ranges / scene objects
   raster::VisibilityBuffer visibility;
+  // With RenderOptions::keep_weights: per tile (row-major), the interpolation weights
+  // float(barycentrics) of each of its shading requests in request order; else empty.
+  std::vector<std::vector<vec3>> tile_weights;
   raster::FrameSetupPtr setup;  // kept only to lend its buffers to the next frame's setup
 };
 

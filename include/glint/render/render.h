@@ -33,6 +33,11 @@ struct RenderOptions {
   // The shading models, one row per ShadingModel in enum order: shade::kModels, or a copy
   // with rows replaced (tests register a model this way).
   shade::ModelTable models = shade::kModels;
+  // render(): also keep each shaded sample's interpolation weights in the visible frame
+  // (12 bytes a shaded sample), so that every reshade() from it reads them instead of
+  // computing perspective-correct barycentrics again: for the base frame of a sweep. The
+  // images do not change.
+  bool keep_weights = false;
 };
 
 // What visible-surface determination produced for one scene's geometry: transformed
@@ -76,5 +81,10 @@ bool can_reshade(const VisibleFrame& visible, const Scene& b, std::string* why =
 // Shades `scene` from stored visibility. Throws glint::Error when can_reshade() is false.
 // The result equals render(scene, options).image bit for bit.
 FloatImage reshade(const VisibleFrame& visible, const Scene& scene, const RenderOptions& options);
+
+// The same into `image`, reusing its buffer instead of a fresh frame-sized allocation (whose
+// page faults cost a sweep as much as a tenth of the re-shade): frame after frame of a sweep.
+void reshade(const VisibleFrame& visible, const Scene& scene, const RenderOptions& options,
+             FloatImage& image);
 
 }  // namespace glint::render

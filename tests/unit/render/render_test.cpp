@@ -121,6 +121,35 @@ TEST(Render, ReshadeEqualsRenderBitForBit) {
   EXPECT_FALSE(re.pixels == first.image.pixels);
 }
 
+TEST(Render, KeptWeightsChangeNeitherTheRenderNorAnyReshade) {
+  // keep_weights stores every request's interpolation weights, also of the face- and
+  // provoking-lit objects, so that a frame that shades them with an interpolating model reads
+  // the right weights: each reshade from a kept frame equals a plain render bit for bit.
+  for (int spp : {1, 4}) {
+    const Scene s = scene_from(busy(spp));
+    RenderOptions keep;
+    keep.keep_weights = true;
+    const RenderResult kept = render(s, keep);
+    EXPECT_TRUE(kept.image.pixels == render(s, {}).image.pixels) << spp << " spp";
+    Scene changed = s;
+    changed.objects[0].shading = ShadingModel::gouraud;
+    changed.objects[1].shading = ShadingModel::blinn_phong;
+    changed.objects[2].shading = ShadingModel::phong;    // flat in the kept frame
+    changed.objects[4].shading = ShadingModel::gouraud;  // flat_provoking in the kept frame
+    changed.objects[0].front.shininess = vec3(3.0f);
+    changed.lights[0].exponent = 4.0f;
+    const FloatImage full = render(changed, {}).image;
+    const FloatImage re = reshade(*kept.visible, changed, {});
+    EXPECT_TRUE(re.pixels == full.pixels) << spp << " spp";
+    FloatImage into;  // the buffer-reusing overload, twice into the same image
+    reshade(*kept.visible, s, {}, into);
+    EXPECT_TRUE(into.pixels == kept.image.pixels) << spp << " spp";
+    reshade(*kept.visible, changed, {}, into);
+    EXPECT_TRUE(into.pixels == full.pixels) << spp << " spp";
+    EXPECT_FALSE(full.pixels == kept.image.pixels);
+  }
+}
+
 TEST(Render, ReshadeRefusesGeometryChanges) {
   const Scene s = scene_from(busy(1));
   RenderResult first = render(s, {});
