@@ -1,6 +1,8 @@
 // `glint sweep SCENE --param NAME=VALUES ... [--zip] [-o PATTERN] [--sheet FILE]
 // [--manifest FILE]...`: argv -> batch::SweepJob -> run_sweep -> printed diagnostics, "wrote"
 // lines and (--verbose) which frames were re-shaded and why the others were not.
+#include <malloc.h>
+
 #include <cstdio>
 #include <string>
 
@@ -11,6 +13,15 @@
 namespace glint::cli {
 
 namespace {
+
+// A sweep frees and allocates the same frame-sized blocks frame after frame (each frame's
+// scene, lighting arrays, packed pixels). glibc would hand blocks above its mmap threshold
+// back to the kernel and trim freed heap tops, so every frame paid fresh page faults and
+// zeroing (a fifth of a re-shaded 1080p frame's CPU time). These keep freed memory for reuse:
+// blocks up to glibc's largest mmap threshold come from the heap, and heaps are trimmed only
+// past 1 GiB free.
+constexpr int kSweepMmapThreshold = 32 << 20;
+constexpr int kSweepTrimThreshold = 1 << 30;
 
 void print_sweep_diagnostics(const batch::SweepResult& result) {
   std::string text;
@@ -91,6 +102,8 @@ void print_verbose(const batch::SweepJob& job, const batch::SweepResult& r) {
 }  // namespace
 
 int run_sweep(const SweepArgs& args) {
+  mallopt(M_MMAP_THRESHOLD, kSweepMmapThreshold);
+  mallopt(M_TRIM_THRESHOLD, kSweepTrimThreshold);
   const RenderFlags& f = args.flags;
   if (f.debug_layers || !f.debug_light.empty()) {
     std::fprintf(stderr,
