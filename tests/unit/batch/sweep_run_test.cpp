@@ -135,6 +135,42 @@ TEST(RunSweep, ShadingModelsReshadeToo) {
   }
 }
 
+TEST(RunSweep, TwoFramesAtOnceAtAnyPngLevelGiveThePlainRendersPixels) {
+  // The re-shade path a sweep takes frame after frame: two workers each re-shading into its
+  // own reused image from the base frame's kept weights, PNG at the sweep's level 1 and at 9.
+  const fs::path d = scratch("levels");
+  SweepJob fast = ball_job(d, {"shininess=2,5,11,23,47,96", "exponent=1,30"});
+  fast.jobs = 2;
+  fast.threads = 2;
+  EXPECT_EQ(fast.png_compression, 1);
+  SweepJob small = fast;
+  small.png_compression = 9;
+  small.pattern = (d / "out9" / "f_{#}.png").string();
+  const SweepResult a = run_sweep(fast);
+  const SweepResult b = run_sweep(small);
+  ASSERT_EQ(a.status, JobStatus::ok) << text(a);
+  ASSERT_EQ(b.status, JobStatus::ok) << text(b);
+  ASSERT_EQ(a.frames.size(), 12u);
+  uintmax_t bytes_fast = 0, bytes_small = 0;
+  for (size_t i = 0; i < a.frames.size(); ++i) {
+    EXPECT_EQ(a.frame_results[i].path, i == 0 ? FramePath::rendered : FramePath::reshaded);
+    const FloatImage fa = io::read_image(a.frame_results[i].file);
+    expect_same_pixels(fa, io::read_image(b.frame_results[i].file),
+                       "level 9, frame " + std::to_string(i));
+    bytes_fast += fs::file_size(a.frame_results[i].file);
+    bytes_small += fs::file_size(b.frame_results[i].file);
+  }
+  EXPECT_GT(bytes_fast, bytes_small);
+  const char* shininess[] = {"2", "5", "11", "23", "47", "96"};
+  for (size_t i : {size_t(0), size_t(3), size_t(7), size_t(11)}) {
+    expect_same_pixels(
+        io::read_image(a.frame_results[i].file),
+        plain_render(d, {{"shininess", shininess[i / 2]}, {"exponent", i % 2 ? "30" : "1"}},
+                     "plain.png"),
+        a.frame_results[i].file);
+  }
+}
+
 TEST(RunSweep, GeometrySweepRendersEveryFrameFullyAndSaysWhy) {
   const fs::path d = scratch("geometry");
   const SweepResult r = run_sweep(ball_job(d, {"offset=-0.5,0.5", "shininess=2,64"}));
