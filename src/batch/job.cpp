@@ -212,6 +212,7 @@ class Runner {
       io::WriteOptions w;
       w.type = plan.type;
       w.alpha = alpha;
+      w.png_compression = m_job.png_compression;
       const std::string colorspace =
           plan.linear ? pipeline->linear_source() : processors[i]->encoded_colorspace();
       w.metadata = {{"glint:version", kVersion},
