@@ -17,6 +17,7 @@
 
 #include "glint/batch/batch_run.h"
 #include "glint/batch/input_hash.h"
+#include "glint/batch/job.h"
 #include "glint/color/color_pipeline.h"
 #include "glint/core/error.h"
 #include "glint/core/version.h"
@@ -388,14 +389,25 @@ class SweepRunner {
                   {"glint:input_hash", r.input_hash},
                   {"glint:ocio_config", m_pipeline->describe()},
                   {"glint:sweep_frame", std::to_string(i)}};
+    // Labelled and with alpha as glint render writes them (batch/job.cpp).
+    const bool alpha = scene.image.transparent;
+    w.alpha = alpha;
+    const std::string colorspace =
+        plan.linear ? m_pipeline->linear_source() : processor->encoded_colorspace();
+    w.metadata.push_back({"glint:colorspace", colorspace});
+    w.metadata.push_back({"oiio:ColorSpace", colorspace});
     bool ok = false;
     if (plan.linear) {
-      w.metadata.push_back({"glint:colorspace", m_pipeline->linear_source()});
       ok = io::write_image(r.file, image, w, work.diags, plan.loc);
       add_time(m_result.timings.write, ms_since(t_write));
       if (m_sheet_plan) m_sheet_processor->apply(image);
     } else {
-      processor->apply(image);
+      if (alpha) image = unpremultiplied(image);
+      processor->apply(image);  // R, G, B only
+      // EXR is premultiplied by convention; JPEG has no alpha: the colour over black.
+      if (alpha && plan.format != io::ImageFormat::png && plan.format != io::ImageFormat::tiff) {
+        premultiply(image);
+      }
       add_time(m_result.timings.colour, ms_since(t_write));
       const auto t_file = Clock::now();
       w.metadata.push_back({"glint:output_transform", processor->label()});

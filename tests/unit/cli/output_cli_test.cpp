@@ -286,5 +286,33 @@ object o { icosphere 2  material { diffuse [0.8 0.5 0.2] } }
   EXPECT_EQ(metadata(d / "t.png")["oiio:ColorSpace"], "sRGB - Display");
 }
 
+// A sweep's frames are labelled and carry alpha exactly as glint render's files.
+TEST(OutputCli, SweepFramesAreLabelledAndTransparentAsRenderOutputs) {
+  if (std::system("oiiotool --version >/dev/null 2>&1") != 0) GTEST_SKIP() << "no oiiotool";
+  const fs::path d = dir_for_test();
+  write_text(d / "t.glint", R"(glint 1
+param k = 0.5
+image { size 24 18  samples 4  background none }
+camera { position [0 0 3] }
+light l point { position [1 2 5] }
+object o { icosphere 2  material { diffuse [$k 0.5 0.2] } }
+)");
+  test::GlintRun r = run_glint("sweep t.glint --param k=0.25,0.75 -o 'f_{k}.png'", d);
+  ASSERT_EQ(r.code, 0) << r.err;
+  ASSERT_EQ(run_glint("render t.glint --set k=0.75 -o r.png -o r.exr", d).code, 0);
+  ASSERT_EQ(run_glint("sweep t.glint --param k=0.75 -o 'e_{k}.exr'", d).code, 0);
+  EXPECT_EQ(metadata(d / "f_0.75.png")["oiio:ColorSpace"], "sRGB - Display");
+  EXPECT_EQ(metadata(d / "e_0.75.exr")["oiio:ColorSpace"], "Linear Rec.709 (sRGB)");
+  EXPECT_EQ(stored_codes(d / "f_0.75.png"), stored_codes(d / "r.png"));
+  const FloatImage e = io::read_image((d / "e_0.75.exr").string());
+  const FloatImage re = io::read_image((d / "r.exr").string());
+  ASSERT_EQ(e.channels(), 4);
+  EXPECT_EQ(e.pixel(0, 0)[3], 0.0f);
+  EXPECT_EQ(e.pixel(12, 9)[3], 1.0f);
+  for (int y = 0; y < e.height; ++y)
+    for (int x = 0; x < e.width; ++x)
+      for (int c = 0; c < 4; ++c) ASSERT_EQ(e.pixel(x, y)[c], re.pixel(x, y)[c]) << x << "," << y;
+}
+
 }  // namespace
 }  // namespace glint
