@@ -184,6 +184,8 @@ struct Preview::Impl {
     t = Clock::now();
     io::WriteOptions w;
     w.type = plans[0].type;
+    // The page's PNG is read once, by the browser: the fast zlib level, as sweep frames use.
+    w.png_compression = io::kFastPngCompression;
     w.metadata = {{"glint:version", kVersion},
                   {"glint:scene", options.scene_path},
                   {"glint:params", batch::params_text(*a.scene)},
