@@ -11,7 +11,7 @@
 #include "glint/core/diagnostic.h"
 #include "glint/core/math.h"
 #include "glint/parse/ast.h"
-#include "scene/enum_words.h"
+#include "glint/scene/enum_words.h"
 
 namespace glint::scene {
 

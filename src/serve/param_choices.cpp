@@ -10,7 +10,7 @@
 #include "glint/scene/build.h"
 #include "glint/scene/load.h"
 // scene/ keeps its word tables private (src/scene/); they are the one list of the words.
-#include "scene/enum_words.h"
+#include "glint/scene/enum_words.h"
 
 namespace glint::serve {
 

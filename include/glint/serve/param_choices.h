@@ -13,7 +13,7 @@
 namespace glint::serve {
 
 // Parameter name -> the words of the first enumerated key it is the value of, in the key's
-// table order (scene/enum_words.h: for shading, flat flat_provoking gouraud phong blinn_phong
+// table order (glint/scene/enum_words.h: for shading, flat flat_provoking gouraud phong blinn_phong
 // gooch cel).
 std::map<std::string, std::vector<std::string>> param_choices(const ast::Document& doc);
 

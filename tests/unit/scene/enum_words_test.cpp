@@ -6,7 +6,7 @@
 #include <string>
 
 #include "glint/parse/schema.h"
-#include "scene/enum_words.h"
+#include "glint/scene/enum_words.h"
 
 namespace glint::scene {
 namespace {
