@@ -10,7 +10,7 @@ _glint() {
   local scene_flags="--set -I --include-dir --werror --allow-outside --max-includes
     --max-source-bytes --max-expression-work --max-triangles"
   local render_flags="$scene_flags --threads --ocio --display --view --colorspace --bit-depth
-    --debug-layers --debug-light -q --quiet -v --verbose"
+    --png-compression --debug-layers --debug-light -q --quiet -v --verbose"
 
   cmd=""
   for ((i = 1; i < COMP_CWORD; i++)); do
@@ -34,6 +34,8 @@ _glint() {
       COMPREPLY=($(compgen -d -- "$cur")); return 0 ;;
     --bit-depth)
       COMPREPLY=($(compgen -W "8 16 32" -- "$cur")); return 0 ;;
+    --png-compression)
+      COMPREPLY=($(compgen -W "0 1 2 3 4 5 6 7 8 9" -- "$cur")); return 0 ;;
     --set|--param|--display|--view|--colorspace|--debug-light|--threads|-j|--jobs|--shard|\
     --port|--bind|--max-*)
       return 0 ;;
