@@ -13,6 +13,8 @@
 #include <system_error>
 #include <utility>
 
+#include "batch/sweep_text.h"
+
 namespace glint::batch {
 
 namespace fs = std::filesystem;
@@ -33,15 +35,6 @@ bool is_ident_char(char c) {
 }
 bool is_space(char c) {
   return c == ' ' || c == '\t';
-}
-
-// The shortest text that reads back as `v` (std::to_chars), with -0 written as 0.
-std::string shortest(double v) {
-  if (v == 0.0) v = 0.0;
-  char buf[64];
-  auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v);
-  (void)ec;  // 64 characters hold any double
-  return std::string(buf, end);
 }
 
 // `v` rounded to kSweepValueDigits significant digits, as the double that decimal reads as.
@@ -420,67 +413,6 @@ std::string quoted_names(const std::vector<SweepParam>& params) {
   return out;
 }
 
-std::string json_string(std::string_view s) {
-  std::string out = "\"";
-  for (char c : s) {
-    switch (c) {
-      case '"':
-        out += "\\\"";
-        break;
-      case '\\':
-        out += "\\\\";
-        break;
-      case '\n':
-        out += "\\n";
-        break;
-      case '\t':
-        out += "\\t";
-        break;
-      case '\r':
-        out += "\\r";
-        break;
-      default:
-        if (static_cast<unsigned char>(c) < 0x20) {
-          out += fmt::format("\\u{:04x}", int(c));
-        } else {
-          out += c;
-        }
-    }
-  }
-  return out + "\"";
-}
-
-std::string json_value(const SweepValue& v) {
-  switch (v.kind) {
-    case SweepValueKind::number:
-      return v.unit.empty() ? shortest(v.numbers[0]) : json_string(v.text);
-    case SweepValueKind::vector: {
-      std::string out = "[";
-      for (size_t i = 0; i < v.numbers.size(); ++i) {
-        if (i > 0) out += ", ";
-        out += shortest(v.numbers[i]);
-      }
-      return out + "]";
-    }
-    case SweepValueKind::name:
-    case SweepValueKind::string:
-      break;
-  }
-  return json_string(v.label);
-}
-
-std::string csv_field(const std::string& s) {
-  bool quote = s.find_first_of(",\"\r\n") != std::string::npos ||
-               (!s.empty() && (is_space(s.front()) || is_space(s.back())));
-  if (!quote) return s;
-  std::string out = "\"";
-  for (char c : s) {
-    if (c == '"') out += '"';
-    out += c;
-  }
-  return out + "\"";
-}
-
 // A parsed output pattern: literal text and placeholders.
 struct PatternPart {
   enum class Kind { literal, param, scene, index } kind = Kind::literal;
@@ -790,54 +722,6 @@ std::vector<std::string> sweep_output_paths(std::string_view pattern, FileLoc fi
     return {};
   }
   return paths;
-}
-
-std::string manifest_csv(const std::vector<SweepParam>& params,
-                         const std::vector<SweepFrame>& frames,
-                         const std::vector<std::string>& files) {
-  std::string out = "index,file";
-  for (const SweepParam& p : params) {
-    out += ',';
-    out += csv_field(p.name);
-  }
-  out += '\n';
-  for (const SweepFrame& f : frames) {
-    out += std::to_string(f.index);
-    out += ',';
-    out += csv_field(f.index < files.size() ? files[f.index] : "");
-    for (size_t k = 0; k < params.size(); ++k) {
-      out += ',';
-      out += csv_field(params[k].values[f.choice[k]].text);
-    }
-    out += '\n';
-  }
-  return out;
-}
-
-std::string manifest_json(const std::string& scene_path, SweepMode mode,
-                          const std::vector<SweepParam>& params,
-                          const std::vector<SweepFrame>& frames,
-                          const std::vector<std::string>& files) {
-  std::string out = "{\n  \"scene\": " + json_string(scene_path) + ",\n";
-  out += std::string("  \"mode\": \"") + (mode == SweepMode::zip ? "zip" : "grid") + "\",\n";
-  out += "  \"params\": [";
-  for (size_t k = 0; k < params.size(); ++k) {
-    out += (k > 0 ? ", " : "") + json_string(params[k].name);
-  }
-  out += "],\n  \"frames\": [";
-  for (size_t i = 0; i < frames.size(); ++i) {
-    const SweepFrame& f = frames[i];
-    out += i > 0 ? ",\n    " : "\n    ";
-    out += fmt::format("{{\"index\": {}, \"file\": {}, \"values\": {{", f.index,
-                       json_string(f.index < files.size() ? files[f.index] : ""));
-    for (size_t k = 0; k < params.size(); ++k) {
-      out += (k > 0 ? ", " : "") + json_string(params[k].name) + ": " +
-             json_value(params[k].values[f.choice[k]]);
-    }
-    out += "}}";
-  }
-  out += frames.empty() ? "]\n}\n" : "\n  ]\n}\n";
-  return out;
 }
 
 SweepSheetLabels sweep_sheet_labels(const std::vector<SweepParam>& params, SweepMode mode,
