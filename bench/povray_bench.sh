@@ -26,14 +26,8 @@ sed -e 's/shininess [0-9.]*/shininess $shininess/' -e 's/^glint 1$/glint 1\npara
   tests/conformance/glint/basic_phong.glint >"$scene"
 grep -q 'param shininess' "$scene"
 
-timed() {
-  local name=$1
-  shift
-  /usr/bin/time -f '%e %U %S' -a -o "$work/$name.times" "$@"
-}
-median() { sort -g | awk '{ v[NR] = $1 } END { print (NR % 2) ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2 }'; }
-wall() { awk '{ print $1 }' "$work/$1.times" | median; }
-cpu() { awk '{ print $2 + $3 }' "$work/$1.times" | median; }
+# shellcheck source=bench/timing.sh
+source bench/timing.sh  # the scripts run from the repository root
 ratio() { echo "scale=1; $1 / $2" | bc; }
 
 loads=()

@@ -31,15 +31,8 @@ grep -q 'param shininess' "$scene"
 "$glint" check "$scene" >/dev/null
 values='shininess=1:128:log64'
 
-# Wall and CPU seconds (user + system) of one whole process, appended to $work/NAME.times.
-timed() {
-  local name=$1
-  shift
-  /usr/bin/time -f '%e %U %S' -a -o "$work/$name.times" "$@"
-}
-median() { sort -g | awk '{ v[NR] = $1 } END { print (NR % 2) ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2 }'; }
-wall() { awk '{ print $1 }' "$work/$1.times" | median; }
-cpu() { awk '{ print $2 + $3 }' "$work/$1.times" | median; }
+# shellcheck source=bench/timing.sh
+source bench/timing.sh  # the scripts run from the repository root
 ratio() { echo "scale=2; $1 / $2" | bc; }
 
 loads=()
