@@ -1,30 +1,19 @@
 // `glint sweep` as a user runs it: exit codes, the located --param error, the wrote lines and
 // what --verbose says about re-shading.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <string>
+
+#include "support/run_glint.h"
 
 namespace fs = std::filesystem;
 
 namespace {
 
-struct Outcome {
-  int code = -1;
-  std::string out, err;
-};
-
-std::string slurp(const fs::path& p) {
-  std::ifstream f(p);
-  std::stringstream s;
-  s << f.rdbuf();
-  return s.str();
-}
+using Outcome = glint::test::GlintRun;
+using glint::test::slurp;
 
 fs::path scratch(const std::string& name) {
   const fs::path p = fs::path(GLINT_BINARY_DIR) / "sweep_cli_test" / name;
@@ -44,15 +33,7 @@ object o { icosphere 1  translate [$x 0 0]
 
 // Runs glint with `args` (shell syntax) in `dir`.
 Outcome glint(const fs::path& dir, const std::string& args) {
-  const fs::path out = dir / "stdout.txt", err = dir / "stderr.txt";
-  const std::string cmd = "cd '" + dir.string() + "' && env -u OCIO '" + GLINT_EXE + "' " + args +
-                          " >'" + out.string() + "' 2>'" + err.string() + "' </dev/null";
-  const int status = std::system(cmd.c_str());
-  Outcome r;
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = slurp(out);
-  r.err = slurp(err);
-  return r;
+  return glint::test::run_glint(args, dir);
 }
 
 TEST(SweepCli, WritesEveryFrameAndSaysWhichWereReshaded) {
