@@ -1,43 +1,26 @@
 // The include search path on the command line: -I folders, then $GLINT_PATH, both after the
 // including file's own folder.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
-#include <cstdlib>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <string>
+
+#include "support/run_glint.h"
 
 namespace fs = std::filesystem;
 
 namespace glint {
 namespace {
 
-struct Outcome {
-  int code = -1;
-  std::string err;
-};
-
-std::string slurp(const fs::path& p) {
-  std::ifstream f(p);
-  std::stringstream s;
-  s << f.rdbuf();
-  return s.str();
-}
+using Outcome = test::GlintRun;
 
 void write(const fs::path& p, const std::string& text) {
-  fs::create_directories(p.parent_path());
-  std::ofstream(p) << text;
+  test::write_text(p, text);
 }
 
 // Runs `glint check` in `dir` with `env` (VAR=VALUE or empty) and `args`.
 Outcome check(const fs::path& dir, const std::string& env, const std::string& args) {
-  const fs::path err = dir / "err.txt";
-  const std::string cmd = "cd '" + dir.string() + "' && env -u OCIO -u GLINT_PATH " + env + " '" +
-                          GLINT_EXE + "' check -q " + args + " 2>'" + err.string() + "' </dev/null";
-  const int status = std::system(cmd.c_str());
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(err)};
+  return test::run_glint("check -q " + args, dir, {}, env);
 }
 
 class IncludePath : public ::testing::Test {
