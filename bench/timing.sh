@@ -1,4 +1,5 @@
 # shellcheck shell=bash
+# shellcheck disable=SC2154  # $work is set by the sourcing script
 # Whole-process timing helpers for the bench scripts (sourced; they set $work first).
 #   timed NAME CMD...   runs CMD, appending its wall, user and system seconds to $work/NAME.times
 #   wall NAME, cpu NAME the median wall and CPU (user + system) seconds of NAME's runs
