@@ -35,6 +35,10 @@ pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 add_library(glint_warnings INTERFACE)
 target_compile_options(glint_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow
                        -Wno-missing-field-initializers)
+# No contraction of a*b+c into one fused multiply-add: the float operations are the ones
+# written (OpenGL conformance depends on which are fused), also in functions built for FMA
+# CPUs (src/core/fma.h). g++ contracts by default in C++ even with -std=c++20.
+target_compile_options(glint_warnings INTERFACE -ffp-contract=off)
 if(GLINT_SANITIZE)
   target_compile_options(glint_warnings INTERFACE -fsanitize=address,undefined
                          -fno-sanitize-recover=undefined -fno-omit-frame-pointer)

@@ -13,6 +13,7 @@
 #include <xmmintrin.h>
 #endif
 
+#include "core/fma.h"
 #include "glint/core/error.h"
 #include "raster/clip.h"
 #include "raster/frame_setup.h"
@@ -103,6 +104,22 @@ struct SetupContext {
   float width, height;
   int32_t height_fixed;
 };
+
+// Outcodes of clip vertices [begin, end), and window positions of those needing no clipping:
+// the vertex pass, built for FMA CPUs too (core/fma.h).
+GLINT_FMA_CLONES void window_vertices(const vec4* clip, size_t begin, size_t end,
+                                      const SetupContext& ctx, WinVertex* out) {
+  for (size_t i = begin; i != end; ++i) {
+    const vec4& v = clip[i];
+    const uint32_t oc = full_outcode(v);
+    if (oc & kClipAll) {
+      out[i] = WinVertex{0, 0, 0.0f, oc};
+    } else {
+      out[i] = to_window(v, ctx.width, ctx.height, ctx.height_fixed, true);
+      out[i].outcode = oc;
+    }
+  }
+}
 
 // Calls f(tile index) for every tile whose samples the triangle may cover. A triangle spanning
 // several tiles in both directions is tested against each tile's corners, so a long diagonal
@@ -248,16 +265,7 @@ FrameSetupPtr setup(const RasterInput& in, FrameSetupPtr reuse) {
   verts.resize(in.clip.size());
   tbb::parallel_for(tbb::blocked_range<size_t>(0, in.clip.size(), 8192),
                     [&](const tbb::blocked_range<size_t>& r) {
-                      for (size_t i = r.begin(); i != r.end(); ++i) {
-                        const vec4& v = in.clip[i];
-                        const uint32_t oc = full_outcode(v);
-                        if (oc & kClipAll) {
-                          verts[i] = WinVertex{0, 0, 0.0f, oc};
-                        } else {
-                          verts[i] = to_window(v, ctx.width, ctx.height, ctx.height_fixed, true);
-                          verts[i].outcode = oc;
-                        }
-                      }
+                      window_vertices(in.clip.data(), r.begin(), r.end(), ctx, verts.data());
                     });
 
   // The drawn triangles as one sequence: draw d covers [draw_start[d], draw_start[d + 1]).

@@ -7,6 +7,7 @@
 #include <limits>
 #include <string>
 
+#include "core/fma.h"
 #include "glint/core/error.h"
 #include "glint/render/camera.h"
 #include "render/transform.h"
@@ -29,6 +30,21 @@ vec3 apply_policy(vec3 n, NormalsPolicy policy, float rescale) {
       return n;
   }
   return n;
+}
+
+// Clip position, eye position and eye normal of mesh vertices [begin, end), stored from
+// `first` on: the vertex stage's inner loop, built for FMA CPUs too (core/fma.h).
+GLINT_FMA_CLONES void transform_vertices(const geom::Mesh& mesh, NormalsPolicy policy,
+                                         const mat4& mv, const mat4& mvp, const mat3& normal_matrix,
+                                         float rescale, size_t begin, size_t end, size_t first,
+                                         VisibleFrame& frame) {
+  for (size_t v = begin; v < end; ++v) {
+    const vec4 p(mesh.positions[v], 1.0f);
+    const size_t g = first + v;
+    frame.clip[g] = transform_left_to_right(mvp, p);
+    frame.eye_position[g] = vec3(mv * p);
+    frame.eye_normal[g] = apply_policy(normal_matrix * mesh.normals[v], policy, rescale);
+  }
 }
 
 }  // namespace
@@ -96,14 +112,8 @@ void run_vertex_stage(const Scene& scene, VisibleFrame& frame) {
 
     tbb::parallel_for(tbb::blocked_range<size_t>(0, mesh.vertex_count(), kVertexGrain),
                       [&](const tbb::blocked_range<size_t>& br) {
-                        for (size_t v = br.begin(); v < br.end(); ++v) {
-                          const vec4 p(mesh.positions[v], 1.0f);
-                          const size_t g = r.first_vertex + v;
-                          frame.clip[g] = transform_left_to_right(mvp, p);
-                          frame.eye_position[g] = vec3(mv * p);
-                          frame.eye_normal[g] =
-                              apply_policy(normal_matrix * mesh.normals[v], o.normals, rescale);
-                        }
+                        transform_vertices(mesh, o.normals, mv, mvp, normal_matrix, rescale,
+                                           br.begin(), br.end(), r.first_vertex, frame);
                       });
     if (r.colored)
       std::copy(mesh.colors.begin(), mesh.colors.end(),
