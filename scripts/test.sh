@@ -9,6 +9,19 @@ cd "$(dirname "$0")/.."
 bash scripts/install-deps.sh
 jobs=$(nproc)
 
+# ctest in DIR with ARGS; when a test fails, the failures are run again one at a time with
+# their whole output last, so that the end of the log (all a CI summary may keep) shows why,
+# and whether a failure repeats.
+run_ctest() {
+  local dir=$1
+  shift
+  if ! ctest --test-dir "$dir" --output-on-failure -j"$jobs" "$@"; then
+    echo "== the failed tests of $dir again, one at a time:"
+    ctest --test-dir "$dir" --rerun-failed --output-on-failure "$@" || true
+    return 1
+  fi
+}
+
 echo "== clang-format"
 files=$(git ls-files '*.cpp' '*.h' 2>/dev/null || find src include tests bench -name '*.cpp' -o -name '*.h')
 clang-format --dry-run -Werror $files
@@ -16,13 +29,14 @@ clang-format --dry-run -Werror $files
 echo "== Release build and tests"
 cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
 cmake --build build -j"$jobs"
-ctest --test-dir build --output-on-failure -j"$jobs"
+run_ctest build
 
 echo "== ASan + UBSan build and tests"
 cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DGLINT_SANITIZE=ON >/dev/null
 cmake --build build-asan -j"$jobs"
-ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 \
-  ctest --test-dir build-asan --output-on-failure -j"$jobs" -LE 'slow|conformance|farm|browser'
+export ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1
+run_ctest build-asan -LE 'slow|conformance|farm|browser'
+unset ASAN_OPTIONS UBSAN_OPTIONS
 
 echo "== libFuzzer targets, about a minute each (tests/fuzz)"
 bash scripts/fuzz.sh 60
