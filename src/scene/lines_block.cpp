@@ -3,7 +3,7 @@
 // adjacency the edge lines classify.
 #include <fmt/format.h>
 
-#include "glint/raster/lines.h"
+#include "glint/core/line_width.h"
 #include "scene/blocks.h"
 #include "scene/entry_reader.h"
 
@@ -38,7 +38,7 @@ LineKeys lines_block(const ast::Entry& block, BuildContext& cx) {
         }
       }
     } else if (e.key == "width") {
-      if (auto w = val.number_in(*v, "width", 0.0, double(raster::kMaxLineWidth))) {
+      if (auto w = val.number_in(*v, "width", 0.0, double(kMaxLineWidth))) {
         if (*w == 0.0) {
           cx.diags.error(v->loc, "\"width\" must be above 0",
                          "turn the lines off with silhouette off, crease off, boundary off");

@@ -19,14 +19,12 @@
 #include <vector>
 
 #include "glint/core/image.h"
+#include "glint/core/line_width.h"  // kMaxLineWidth
 #include "glint/core/math.h"
 #include "glint/raster/visibility.h"
 
 namespace glint::raster {
 
-// Widest line drawn: an edge line wider than a tile is not an edge line any more, and the
-// bound keeps a segment's bin footprint (its box grown by half the width) small.
-inline constexpr float kMaxLineWidth = 64.0f;
 // Depth bias, in window depth units, added to the surface's depth before the test
 // "line depth <= surface depth + bias". The constant part absorbs float rounding between the
 // rasterizer's depth plane (from snapped vertices) and the line's own interpolation: 1e-5 is
