@@ -54,7 +54,7 @@ CLI::Option* one_per_use(CLI::Option* o) {
 }
 
 // The flags of render and batch.
-// The loader's budgets and confinement (format/SPEC.md, Limits), for every command that loads.
+// The loader's budgets and confinement (format/SPEC.md §13, Limits), for every command that loads.
 void add_limit_flags(CLI::App* cmd, glint::scene::LoadOptions& l) {
   cmd->add_flag("--allow-outside", l.allow_outside,
                 "Let the scene's output block write outside the scene file's folder");

@@ -27,7 +27,7 @@ struct ParamOverride {
   std::string value_text;
 };
 
-// Work budgets of one load, each checked before the work it bounds (format/SPEC.md, Limits).
+// Work budgets of one load, each checked before the work it bounds (format/SPEC.md §13, Limits).
 // The defaults let `glint check` of any input finish in seconds and in bounded memory; each
 // error that reports an excess names the LoadOptions field's command-line flag.
 //
