@@ -377,7 +377,7 @@ SceneSummary summarize(const Scene& s) {
   sum.samples = s.image.samples;
   sum.objects = s.objects.size();
   sum.lights = s.lights.size();
-  for (const Object& o : s.objects) sum.triangles += o.mesh->triangle_count();
+  sum.triangles = size_t(s.triangle_count);  // counted before tessellation: check and deps too
   return sum;
 }
 

@@ -92,6 +92,7 @@ std::optional<Scene> build(const ast::Document& doc, const LoadOptions& options,
   if (!diags.has_errors()) cx.params.report_unused();
   report_unused_back_materials(cx);
   cx.scene.params = cx.params.texts();
+  cx.scene.triangle_count = cx.frame_triangles;
   if (diags.has_errors()) return std::nullopt;
   return std::move(cx.scene);
 }

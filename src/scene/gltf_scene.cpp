@@ -112,6 +112,7 @@ std::optional<Scene> load_gltf_scene(const std::string& path, const LoadOptions&
                                     triangles, kMaxFrameTriangles));
     return std::nullopt;
   }
+  s.triangle_count = triangles;
   s.objects = std::move(imported.objects);
   if (imported.lights.empty()) {
     for (const DefaultLight& d : kDefaultLights) {

@@ -169,6 +169,10 @@ struct Scene {
   LightModel light_model;
   std::vector<Light> lights;
   std::vector<Object> objects;
+  // Triangles of the frame, every instance counted, as the load's budget counted them before
+  // tessellating (format/SPEC.md §13, Limits): right also when LoadOptions::make_meshes is
+  // off and every object's mesh is empty.
+  uint64_t triangle_count = 0;
   OutputSettings output;
   // Resolved parameter values (after --set) as text, e.g. "32" or "[1 0 0]", for metadata.
   std::map<std::string, std::string> params;

@@ -219,6 +219,22 @@ TEST(RunJob, CheckModeRendersNothing) {
   EXPECT_FALSE(fs::exists(d / "o.png"));
 }
 
+// check and deps make no meshes; the summary still counts the triangles the render draws
+// (icosphere 1: 80; cylinder 8: a band of 16 and two caps of 8), from the load's budget.
+TEST(RunJob, SummaryCountsTrianglesWithoutMeshes) {
+  const fs::path d = scratch("summary");
+  for (const JobMode mode : {JobMode::check, JobMode::deps, JobMode::render}) {
+    Job job = tiny_job(d, "object c { cylinder 8  material { diffuse [1 1 1] } }\n");
+    job.mode = mode;
+    job.outputs = {(d / "s.png").string()};
+    const JobResult r = run_job(job);
+    EXPECT_EQ(text(r), "");
+    EXPECT_EQ(r.scene.objects, 2u);
+    EXPECT_EQ(r.scene.triangles, 112u) << int(mode);
+    if (mode == JobMode::render) EXPECT_EQ(r.stats.triangles, 112u);
+  }
+}
+
 // The output block's file is written relative to the scene file.
 TEST(RunJob, OutputBlockFileRelativeToTheScene) {
   const fs::path d = scratch("block");

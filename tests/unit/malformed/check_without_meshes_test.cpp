@@ -127,6 +127,8 @@ TEST(CheckWithoutMeshes, ASceneAtTheTriangleBudgetChecksInBoundedMemory) {
     ASSERT_TRUE(s);
     ASSERT_EQ(s->objects.size(), 4u);
     for (const Object& o : s->objects) EXPECT_EQ(o.mesh->triangle_count(), 0u) << o.name;
+    // The frame's count is the budget's, made meshes or not.
+    EXPECT_EQ(s->triangle_count, 134119452u);
   }
   // The budget still holds without meshes: one triangle less and the last plane is refused.
   LoadOptions options;

@@ -395,6 +395,7 @@ TEST(GltfScene, BoxOnItsOwnIsFramedAndLit) {
   EXPECT_TRUE(d.items().empty());
   ASSERT_EQ(s->objects.size(), 1u);
   EXPECT_EQ(s->objects[0].shading, ShadingModel::phong);
+  EXPECT_EQ(s->triangle_count, 12u);  // the box's 6 faces
   // Bounds [-0.5, 0.5]^3: radius sqrt(3)/2, distance r / sin 22.5deg, 30deg above +z.
   const float r = std::sqrt(3.0f) / 2.0f;
   const float dist = r / std::sin(glm::radians(22.5f));
