@@ -78,6 +78,10 @@ glint_module(shade DEPS glint_scene)
 glint_module(render DEPS glint_raster glint_shade glint_scene TBB::tbb)
 glint_module(color DEPS glint_core PkgConfig::OCIO)
 glint_module(io DEPS glint_core TinyGLTF::TinyGLTF ${CMAKE_DL_LIBS})
+# glTF reading is split by concept under src/io/gltf/ (document, container, reader, nodes, ...);
+# only src/io/gltf/tinygltf_document.cpp includes tinygltf.
+file(GLOB gltf_srcs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/io/gltf/*.cpp)
+target_sources(glint_io PRIVATE ${gltf_srcs})
 # OpenImageIO (~260 shared libraries on Debian, 0.3-0.5 s to load) lives in a module that io/
 # loads with dlopen when an image is first written or read (src/io/oiio_module.h), so that
 # `glint check`, `--version` and batch planning do not pay for it. Built next to the glint

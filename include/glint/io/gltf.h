@@ -4,7 +4,8 @@
 // and cameras with their node transforms. Every accessor, buffer view and index is checked
 // before it is read, so a corrupt or truncated file gives located errors, never a crash.
 // Does not map anything to glint's Scene (scene/gltf_import does), decode textures, skin or
-// animate. The only file in glint that includes tinygltf is this header's .cpp.
+// animate. Implemented in src/io/gltf/, where only tinygltf_document.cpp includes tinygltf;
+// the other files there work on its plain copy of the document (src/io/gltf/document.h).
 #pragma once
 
 #include <cstddef>
