@@ -8,6 +8,7 @@
 #include <mutex>
 #include <thread>
 
+#include "glint/batch/json_text.h"
 #include "glint/core/version.h"
 
 namespace glint::batch {
@@ -63,7 +64,7 @@ std::string report_json(const std::vector<ReportEntry>& entries) {
   doc["rendered"] = rendered;
   doc["up_to_date"] = up_to_date;
   doc["failed"] = failed;
-  return doc.dump(2) + "\n";
+  return json_text(doc, 2) + "\n";
 }
 
 }  // namespace glint::batch

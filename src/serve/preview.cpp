@@ -16,6 +16,7 @@
 #include <nlohmann/json.hpp>
 
 #include "glint/batch/input_hash.h"
+#include "glint/batch/json_text.h"
 #include "glint/batch/output_plan.h"
 #include "glint/color/color_pipeline.h"
 #include "glint/core/diagnostic.h"
@@ -404,7 +405,7 @@ std::string Preview::pick(int x, int y, const std::string& light, std::string& e
   const float* px = m.layers.pixel(x, y);
   for (int c = 0; c < m.layers.channels(); ++c) values[m.layers.channel_names[c]] = px[c];
   j["values"] = values;
-  return j.dump();
+  return batch::json_text(j);
 }
 
 Frame Preview::frame() const {
@@ -453,7 +454,7 @@ std::string Preview::views_json() const {
   }
   j["displays"] = displays;
   j["current"] = {display, view};
-  return j.dump();
+  return batch::json_text(j);
 }
 
 }  // namespace glint::serve

@@ -5,6 +5,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "glint/batch/json_text.h"
 #include "glint/serve/server.h"
 
 namespace glint::serve {
@@ -83,7 +84,7 @@ std::string params_json(const std::map<std::string, std::string>& params,
     }
     list.push_back(std::move(p));
   }
-  return list.dump();
+  return batch::json_text(list);
 }
 
 }  // namespace glint::serve

@@ -8,6 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "glint/batch/json_text.h"
 #include "glint/serve/server.h"
 
 namespace glint::serve {
@@ -31,7 +32,7 @@ std::string frame_json(const Frame& f) {
                 {"colour", f.times.colour},
                 {"write", f.times.write}};
   j["diagnostics"] = f.diagnostics;
-  return j.dump();
+  return batch::json_text(j);
 }
 
 }  // namespace

@@ -30,6 +30,15 @@ TEST(Utf8, RejectsWhatIsNotUtf8) {
   EXPECT_EQ(utf8_length("\xFF", 0), 0u);
 }
 
+TEST(Utf8, ValidUtf8ReplacesEachRejectedByte) {
+  EXPECT_EQ(valid_utf8("caf\xC3\xA9"), "caf\xC3\xA9");
+  EXPECT_EQ(valid_utf8(std::string_view("a\0b", 3)), std::string("a\0b", 3));
+  EXPECT_EQ(valid_utf8("a\x80z"), "a\xEF\xBF\xBDz");
+  EXPECT_EQ(valid_utf8("\xE2\x82z"), "\xEF\xBF\xBD\xEF\xBF\xBDz");  // truncated: one per byte
+  EXPECT_EQ(valid_utf8("\xED\xA0\x80"), "\xEF\xBF\xBD\xEF\xBF\xBD\xEF\xBF\xBD");  // surrogate
+  EXPECT_EQ(valid_utf8("\xFF\xC3\xA9"), "\xEF\xBF\xBD\xC3\xA9");
+}
+
 TEST(Suggest, ClosestWithinOneEditPerThreeCharacters) {
   const std::vector<std::string> words{"phong", "blinn_phong", "gouraud"};
   EXPECT_EQ(suggest("phonk", words), "phong");
