@@ -139,7 +139,9 @@ class Writer {
  private:
   static std::string header(const ast::Entry& e, int indent) {
     std::string text = e.key;
-    if (e.key == "param" && e.values.size() == 2) {
+    // `param NAME = VALUE` at the top level; a sweep block's `param NAME "VALUES"` is an
+    // ordinary entry.
+    if (e.key == "param" && e.values.size() == 2 && indent == 0) {
       text += ' ';
       text += e.values[0].text;
       text += " = ";

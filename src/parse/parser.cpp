@@ -39,7 +39,8 @@ std::string key_hint(const std::string& word, const BlockSchema& schema) {
   if (!best.empty()) return fmt::format("did you mean \"{}\"?", best);
   std::string all;
   for (const std::string& k : schema.key_names()) {
-    if (k == "param" || k == "include" || k == "repeat") continue;
+    // The top level's special forms are not listed; a sweep block's `param` is an entry.
+    if ((k == "param" && schema.name == "top level") || k == "include" || k == "repeat") continue;
     if (!all.empty()) all += ", ";
     all += k;
   }

@@ -168,6 +168,15 @@ constexpr std::array kOutputKeys{
 };
 constexpr BlockSchema kOutput{"output", kOutputKeys};
 
+constexpr std::array kSweepKeys{
+    KeySpec{"param", 2, none, nullptr, "param NAME \"VALUES\"", true},
+    KeySpec{"zip", 1, none, nullptr, "zip on|off"},
+    KeySpec{"file", 1, none, nullptr, "file \"PATTERN\""},
+    KeySpec{"sheet", 1, none, nullptr, "sheet \"PATH\""},
+    KeySpec{"manifest", 1, none, nullptr, "manifest \"PATH.csv|PATH.json\"", true},
+};
+constexpr BlockSchema kSweep{"sweep", kSweepKeys};
+
 // The body of `repeat NAME FROM..TO { ... }`: the entries that may differ by a value.
 extern const BlockSchema kRepeat;
 constexpr std::array kRepeatKeys{
@@ -190,6 +199,7 @@ constexpr std::array kRootKeys{
     KeySpec{"material", 1, required, &kMaterial, "material NAME { ... }", true},
     KeySpec{"object", 1, required, &kObject, "object NAME { ... }", true},
     KeySpec{"output", 0, required, &kOutput, "output { ... }"},
+    KeySpec{"sweep", 0, required, &kSweep, "sweep { param NAME \"VALUES\" ... }"},
     KeySpec{"gltf", 2, required, &kGltf, "gltf NAME \"PATH\" { ... }", true},
     KeySpec{"lines", 0, required, &kLines, "lines { ... }"},
     KeySpec{"repeat", 3, required, &kRepeat, "repeat NAME FROM..TO { ... }", true},
