@@ -5,6 +5,7 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <span>
 #include <string>
 
@@ -23,6 +24,13 @@ void build_light(const ast::Entry& block, BuildContext& cx);
 void build_named_material(const ast::Entry& block, BuildContext& cx);
 void build_object(const ast::Entry& block, BuildContext& cx);
 void build_output(const ast::Entry& block, BuildContext& cx);
+// `sweep { ... }` (sweep_block.cpp): Scene::sweep, checked as read_sweep_block does.
+void build_sweep(const ast::Entry& block, BuildContext& cx);
+// Confinement, as POV-Ray's I/O restrictions (output_block.cpp): a file a scene writes must
+// resolve (symbolic links followed, `..` applied) to a path under the main scene file's
+// folder. nullopt when it does, else what it resolves to.
+std::optional<std::string> outside_scene_folder(const std::string& file,
+                                                const std::string& scene_path);
 // `gltf NAME "PATH" { ... }` (gltf_block.cpp): one object per drawn glTF primitive, the
 // file's lights, and its cameras for `camera { gltf "NAME/CAMERA" }`.
 void build_gltf(const ast::Entry& block, BuildContext& cx);

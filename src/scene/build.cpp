@@ -62,6 +62,8 @@ void top_level(const ast::Entry& e, EntryReader& r, BuildContext& cx) {
     build_object(e, cx);
   } else if (e.key == "output") {
     build_output(e, cx);
+  } else if (e.key == "sweep") {
+    build_sweep(e, cx);
   } else if (e.key == "gltf") {
     build_gltf(e, cx);
   } else if (e.key == "lines") {

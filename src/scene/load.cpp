@@ -59,6 +59,17 @@ std::optional<ast::Document> parse_scene(const std::string& path, const LoadOpti
   return doc;
 }
 
+std::optional<ast::Document> parse_scene_text(const std::string& name, std::string text,
+                                              const LoadOptions& options, SourceManager& sources,
+                                              Diagnostics& diags) {
+  set_source_budget(options, sources);
+  const uint32_t file = sources.add(name, std::move(text));
+  ast::Document doc =
+      parse::parse_document(file, sources, diags, parse::ParseOptions{options.include_dirs});
+  if (diags.has_errors()) return std::nullopt;
+  return doc;
+}
+
 std::optional<Scene> load_scene_text(const std::string& name, std::string text,
                                      const LoadOptions& options, SourceManager& sources,
                                      Diagnostics& diags) {

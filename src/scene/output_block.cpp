@@ -14,10 +14,23 @@ namespace glint::scene {
 
 namespace {
 
-// Confinement, as POV-Ray's I/O restrictions: the file an output block names must resolve
-// (symbolic links followed, `..` applied) to a path under the main scene file's folder.
-// False, with an error at `at`, when it does not.
+// False, with an error at `at`, when the output block's file is outside the scene's folder.
 bool inside_scene_folder(const std::string& file, const ast::Value& at, BuildContext& cx) {
+  const std::optional<std::string> outside = outside_scene_folder(file, cx.scene.source_path);
+  if (!outside) return true;
+  cx.diags.error(at.loc,
+                 fmt::format("output file \"{}\" is outside the scene's folder (it resolves to "
+                             "\"{}\")",
+                             file, *outside),
+                 "a scene writes only under its own folder; give --allow-outside to let it "
+                 "write there, or use -o");
+  return false;
+}
+
+}  // namespace
+
+std::optional<std::string> outside_scene_folder(const std::string& file,
+                                                const std::string& scene_path) {
   namespace fs = std::filesystem;
   // absolute() first: weakly_canonical leaves a relative path whose first part does not
   // exist relative.
@@ -26,22 +39,14 @@ bool inside_scene_folder(const std::string& file, const ast::Value& at, BuildCon
     return ec ? p : fs::weakly_canonical(abs, ec);
   };
   std::error_code ec;
-  const fs::path dir = fs::path(cx.scene.source_path).parent_path();
+  const fs::path dir = fs::path(scene_path).parent_path();
   const fs::path folder = resolve(dir.empty() ? fs::path(".") : dir, ec);
   const fs::path target = ec ? fs::path(file) : resolve(dir / fs::path(file), ec);
   const fs::path rel = ec ? fs::path("..") : target.lexically_relative(folder);
   const bool inside = !rel.empty() && *rel.begin() != ".." && !rel.is_absolute();
-  if (inside) return true;
-  cx.diags.error(at.loc,
-                 fmt::format("output file \"{}\" is outside the scene's folder (it resolves to "
-                             "\"{}\")",
-                             file, (ec ? fs::path(file) : target).generic_string()),
-                 "a scene writes only under its own folder; give --allow-outside to let it "
-                 "write there, or use -o");
-  return false;
+  if (inside) return std::nullopt;
+  return (ec ? fs::path(file) : target).generic_string();
 }
-
-}  // namespace
 
 void build_output(const ast::Entry& block, BuildContext& cx) {
   OutputSettings& out = cx.scene.output;

@@ -25,6 +25,12 @@ std::optional<Scene> load_scene(const std::string& path, const LoadOptions& opti
 std::optional<ast::Document> parse_scene(const std::string& path, const LoadOptions& options,
                                          SourceManager& sources, Diagnostics& diags);
 
+// parse_scene for text that is not on disk (`glint render -`); includes resolve relative to
+// the directory part of `name`.
+std::optional<ast::Document> parse_scene_text(const std::string& name, std::string text,
+                                              const LoadOptions& options, SourceManager& sources,
+                                              Diagnostics& diags);
+
 // The same for text that is not on disk (tests, generated scenes). Includes resolve relative
 // to the directory part of `name`.
 std::optional<Scene> load_scene_text(const std::string& name, std::string text,

@@ -2,6 +2,8 @@
 // scene::build from the AST (and glTF). Not a scene graph; holds no parser state.
 #pragma once
 
+#include <cstddef>
+#include <cstdint>
 #include <limits>
 #include <map>
 #include <memory>
@@ -162,6 +164,35 @@ struct OutputSettings {
           bit_depth_loc = kNoLoc;  // each field's value
 };
 
+// A string of a `sweep { ... }` block (scene/sweep_block.h) and where it is spelled.
+struct SweepText {
+  std::string text;               // the string's contents, escapes resolved
+  FileLoc loc = kNoLoc;           // the whole string value, quotes included
+  FileLoc text_loc = kNoLoc;      // its first byte after the opening quote
+  std::vector<uint32_t> escapes;  // offsets in `text` of the bytes written as two-byte escapes
+
+  // The location of bytes [offset, offset + length) of `text` in the source: the columns
+  // count the characters as written, so `\"` is two.
+  FileLoc at(size_t offset, size_t length) const;
+};
+
+struct SweepBlockParam {
+  std::string name;
+  FileLoc loc = kNoLoc;  // the NAME
+  SweepText values;      // the VALUES text
+};
+
+// The `sweep { ... }` block as written (format/SPEC.md §17): what `glint render` of the scene
+// renders instead of one image. Its VALUES and pattern are read by batch/sweep.h.
+struct SweepBlock {
+  FileLoc loc = kNoLoc;  // the `sweep` key
+  std::vector<SweepBlockParam> params;
+  bool zip = false;
+  std::optional<SweepText> file;     // the output pattern, relative to the scene file
+  std::optional<SweepText> sheet;    // relative to the scene file
+  std::vector<SweepText> manifests;  // each .csv or .json, relative to the scene file
+};
+
 struct Scene {
   std::string source_path;  // the scene file as given
   ImageSettings image;
@@ -170,6 +201,7 @@ struct Scene {
   std::vector<Light> lights;
   std::vector<Object> objects;
   OutputSettings output;
+  std::optional<SweepBlock> sweep;  // the scene's sweep block, when it has one
   // Resolved parameter values (after --set) as text, e.g. "32" or "[1 0 0]", for metadata.
   std::map<std::string, std::string> params;
   // Files read besides scene text (heightfield images, glTF), as opened, in first-use order:
