@@ -9,11 +9,14 @@
 #include <new>
 
 #include "glint/batch/input_hash.h"
+#include "glint/batch/sweep.h"
+#include "glint/batch/sweep_run.h"
 #include "glint/color/color_pipeline.h"
 #include "glint/core/error.h"
 #include "glint/core/version.h"
 #include "glint/io/image_writer.h"
 #include "glint/scene/load.h"
+#include "glint/scene/sweep_block.h"
 
 namespace glint::batch {
 
@@ -43,6 +46,10 @@ class Runner {
     const auto t0 = Clock::now();
     std::optional<Scene> scene = load();
     m_result.timings.load = ms_between(t0, Clock::now());
+    if (m_declares_sweep) {
+      render_sweep();
+      return;
+    }
     if (!scene) return;
     m_result.scene = summarize(*scene);
     m_result.params = scene->params;
@@ -70,10 +77,23 @@ class Runner {
     // check and deps report what a render would, without tessellating up to the budget.
     options.make_meshes = m_job.mode == JobMode::render;
     Diagnostics loaded;
-    std::optional<Scene> scene =
-        m_job.scene_text ? scene::load_scene_text(m_job.scene_path, *m_job.scene_text, options,
-                                                  m_result.sources, loaded)
-                         : scene::load_scene(m_job.scene_path, options, m_result.sources, loaded);
+    std::optional<Scene> scene;
+    if (!m_job.scene_text && scene::is_gltf_path(m_job.scene_path)) {
+      scene = scene::load_scene(m_job.scene_path, options, m_result.sources, loaded);
+    } else {
+      const std::optional<ast::Document> doc =
+          m_job.scene_text
+              ? scene::parse_scene_text(m_job.scene_path, *m_job.scene_text, options,
+                                        m_result.sources, loaded)
+              : scene::parse_scene(m_job.scene_path, options, m_result.sources, loaded);
+      // A render of a scene with a sweep block is the sweep (render_sweep), which reads the
+      // scene again: its diagnostics are the sweep's.
+      if (doc && m_job.mode == JobMode::render && scene::declares_sweep(*doc)) {
+        m_declares_sweep = true;
+        return std::nullopt;
+      }
+      if (doc) scene = scene::build(*doc, options, m_result.sources, loaded);
+    }
     diags().append(m_job.warnings_as_errors ? warnings_as_errors(loaded) : loaded);
     if (diags().has_errors()) {
       fail(JobStatus::scene_error);
@@ -102,8 +122,77 @@ class Runner {
   }
 
   void check(const Scene& scene) {
+    if (!check_sweep_block(scene, m_job.overrides, diags())) fail(JobStatus::scene_error);
     const std::optional<color::ColorPipeline> pipeline = open_pipeline();
     if (pipeline) check_scene_names(scene, *pipeline);
+  }
+
+  // `glint render` (and a batch) of a scene with a sweep block: every frame, the sheet and
+  // the manifests, as `glint sweep` of it with the same flags writes them (format/SPEC.md
+  // §17). One -o is the pattern (-o DIR/: the block's files under DIR); frames that are up to
+  // date are skipped only where the job skips up-to-date outputs (a batch without --force).
+  void render_sweep() {
+    if (m_job.debug_layers || !m_job.debug_light.empty()) {
+      diags().error(kNoLoc,
+                    fmt::format("\"{}\" declares a sweep, and a sweep does not write "
+                                "debug layers",
+                                m_job.scene_path),
+                    "render the frame you need with --set NAME=VALUE on a copy without the "
+                    "sweep block");
+      fail(JobStatus::scene_error);
+      return;
+    }
+    if (m_job.outputs.size() > 1) {
+      diags().error(kNoLoc, fmt::format("\"{}\" declares a sweep: give one -o (a pattern such as "
+                                        "out/frame_{{#}}.png, or a folder), not {}",
+                                        m_job.scene_path, m_job.outputs.size()));
+      fail(JobStatus::scene_error);
+      return;
+    }
+    SweepJob sweep;
+    sweep.scene_path = m_job.scene_path;
+    sweep.scene_text = m_job.scene_text;
+    sweep.overrides = m_job.overrides;
+    sweep.include_dirs = m_job.include_dirs;
+    sweep.limits = m_job.limits;
+    sweep.color = m_job.color;
+    sweep.bit_depth = m_job.bit_depth;
+    sweep.png_compression = m_job.png_compression;
+    sweep.threads = m_job.threads;
+    sweep.force = !m_job.skip_up_to_date;
+    sweep.warnings_as_errors = m_job.warnings_as_errors;
+    if (m_job.outputs.size() == 1) {
+      const std::string& arg = m_job.outputs[0];
+      std::error_code ec;
+      if ((!arg.empty() && arg.back() == '/') || fs::is_directory(arg, ec)) {
+        sweep.output_dir = arg;
+      } else {
+        const RequestedOutput o = fs::exists(arg, ec) ? RequestedOutput{arg} : split_bit_depth(arg);
+        sweep.pattern = o.path;
+        if (o.bit_depth != 0) sweep.bit_depth = o.bit_depth;
+      }
+    }
+    SweepResult r = run_sweep(sweep);
+    m_result.status = r.status;
+    m_result.diagnostics = std::move(r.diagnostics);
+    m_result.sources = std::move(r.sources);
+    m_result.scene = r.scene;
+    m_result.timings.render = r.timings.total;
+    bool all_up_to_date = !r.frame_results.empty();
+    for (const SweepFrameResult& f : r.frame_results) {
+      m_result.outputs.push_back({f.file, f.status});
+      m_result.rendered =
+          m_result.rendered || f.path == FramePath::rendered || f.path == FramePath::reshaded;
+      all_up_to_date = all_up_to_date && f.path == FramePath::up_to_date;
+    }
+    for (const OutputResult& o : r.extras) m_result.outputs.push_back(o);
+    m_result.up_to_date = all_up_to_date;
+    // The report's parameters of a sweep: each swept parameter's values.
+    for (const SweepParam& p : r.params) {
+      std::string values;
+      for (const SweepValue& v : p.values) values += (values.empty() ? "" : ",") + v.text;
+      m_result.params[p.name] = values;
+    }
   }
 
   std::optional<render::RenderOptions> render_options(const Scene& scene) {
@@ -314,6 +403,7 @@ class Runner {
 
   const Job& m_job;
   JobResult& m_result;
+  bool m_declares_sweep = false;  // a render of a scene with a sweep block: render_sweep
 };
 
 }  // namespace

@@ -87,8 +87,8 @@ std::optional<Number> read_number(std::string_view s, bool* range_error) {
 
 class ValuesParser {
  public:
-  ValuesParser(std::string_view text, FileLoc first, Diagnostics& diags)
-      : m_text(text), m_first(first), m_diags(diags) {}
+  ValuesParser(std::string_view text, const TextLocator& at, Diagnostics& diags)
+      : m_text(text), m_at(at), m_diags(diags) {}
 
   std::optional<std::vector<SweepValue>> parse() {
     size_t errors_before = m_diags.error_count();
@@ -146,8 +146,7 @@ class ValuesParser {
 
  private:
   FileLoc loc(size_t offset, size_t length) const {
-    return FileLoc{m_first.file, m_first.line, m_first.column + uint32_t(offset),
-                   uint32_t(std::max<size_t>(length, 1))};
+    return m_at(offset, std::max<size_t>(length, 1));
   }
   void error(size_t offset, size_t length, std::string message, std::string hint = {}) {
     m_diags.error(loc(offset, length), std::move(message), std::move(hint));
@@ -399,7 +398,7 @@ class ValuesParser {
   }
 
   std::string_view m_text;
-  FileLoc m_first;
+  const TextLocator& m_at;
   Diagnostics& m_diags;
   std::vector<SweepValue> m_values;
 };
@@ -421,13 +420,11 @@ struct PatternPart {
   int width = 0;     // index: minimum digits (0: the width of the largest index)
 };
 
-std::optional<std::vector<PatternPart>> parse_pattern(std::string_view pattern, FileLoc first,
+std::optional<std::vector<PatternPart>> parse_pattern(std::string_view pattern,
+                                                      const TextLocator& at,
                                                       const std::vector<SweepParam>& params,
                                                       Diagnostics& diags) {
-  auto loc = [&](size_t offset, size_t length) {
-    return FileLoc{first.file, first.line, first.column + uint32_t(offset),
-                   uint32_t(std::max<size_t>(length, 1))};
-  };
+  auto loc = [&](size_t offset, size_t length) { return at(offset, std::max<size_t>(length, 1)); };
   std::vector<PatternPart> parts;
   auto literal = [&](char c) {
     if (parts.empty() || parts.back().kind != PatternPart::Kind::literal) parts.push_back({});
@@ -500,9 +497,22 @@ size_t digit_count(size_t n) {
 
 }  // namespace
 
+TextLocator locate_from(FileLoc first) {
+  return [first](size_t offset, size_t length) {
+    return FileLoc{first.file, first.line, first.column + uint32_t(offset),
+                   uint32_t(std::max<size_t>(length, 1))};
+  };
+}
+
+std::optional<std::vector<SweepValue>> parse_sweep_values(std::string_view text,
+                                                          const TextLocator& at,
+                                                          Diagnostics& diags) {
+  return ValuesParser(text, at, diags).parse();
+}
+
 std::optional<std::vector<SweepValue>> parse_sweep_values(std::string_view text, FileLoc first,
                                                           Diagnostics& diags) {
-  return ValuesParser(text, first, diags).parse();
+  return parse_sweep_values(text, locate_from(first), diags);
 }
 
 std::optional<SweepParam> parse_param_flag(const std::string& arg, SourceManager& sources,
@@ -596,6 +606,52 @@ std::vector<SweepFrame> sweep_frames(const std::vector<SweepParam>& params, Swee
   return frames;
 }
 
+std::optional<std::vector<SweepParam>> sweep_block_params(const SweepBlock& block,
+                                                          Diagnostics& diags) {
+  std::vector<SweepParam> params;
+  bool ok = true;
+  for (const SweepBlockParam& p : block.params) {
+    const SweepText& text = p.values;
+    std::optional<std::vector<SweepValue>> values = parse_sweep_values(
+        text.text, [&text](size_t offset, size_t length) { return text.at(offset, length); },
+        diags);
+    if (!values) {
+      ok = false;
+      continue;
+    }
+    params.push_back({p.name, p.loc, std::move(*values)});
+  }
+  if (!ok) return std::nullopt;
+  return params;
+}
+
+bool check_sweep_block(const Scene& scene, const std::vector<scene::ParamOverride>& overrides,
+                       Diagnostics& diags) {
+  if (!scene.sweep) return true;
+  const SweepBlock& block = *scene.sweep;
+  const size_t errors = diags.error_count();
+  std::optional<std::vector<SweepParam>> params = sweep_block_params(block, diags);
+  if (!params) return false;
+  for (const SweepParam& p : *params) {
+    for (const scene::ParamOverride& o : overrides) {
+      if (o.name == p.name) {
+        diags.error(p.loc, fmt::format("parameter \"{}\" is swept and set with --set", p.name),
+                    "drop the --set, or sweep the one value");
+      }
+    }
+  }
+  const std::vector<SweepFrame> frames =
+      sweep_frames(*params, block.zip ? SweepMode::zip : SweepMode::grid, diags);
+  if (frames.empty() || diags.error_count() > errors) return false;
+  if (block.file) {
+    const SweepText& file = *block.file;
+    sweep_output_paths(
+        file.text, [&file](size_t offset, size_t length) { return file.at(offset, length); },
+        scene.source_path, *params, frames, diags);
+  }
+  return diags.error_count() == errors;
+}
+
 std::vector<scene::ParamOverride> frame_overrides(const std::vector<SweepParam>& params,
                                                   const SweepFrame& frame) {
   std::vector<scene::ParamOverride> out;
@@ -646,7 +702,15 @@ std::vector<std::string> sweep_output_paths(std::string_view pattern, FileLoc fi
                                             const std::vector<SweepParam>& params,
                                             const std::vector<SweepFrame>& frames,
                                             Diagnostics& diags) {
-  std::optional<std::vector<PatternPart>> parts = parse_pattern(pattern, first, params, diags);
+  return sweep_output_paths(pattern, locate_from(first), scene_path, params, frames, diags);
+}
+
+std::vector<std::string> sweep_output_paths(std::string_view pattern, const TextLocator& at,
+                                            const std::string& scene_path,
+                                            const std::vector<SweepParam>& params,
+                                            const std::vector<SweepFrame>& frames,
+                                            Diagnostics& diags) {
+  std::optional<std::vector<PatternPart>> parts = parse_pattern(pattern, at, params, diags);
   if (!parts) return {};
   bool ok = true;
   std::set<size_t> used;
@@ -656,11 +720,16 @@ std::vector<std::string> sweep_output_paths(std::string_view pattern, FileLoc fi
   for (size_t k : used) {
     for (const SweepValue& v : params[k].values) {
       std::string text = file_text(v);
-      if (text.empty() || text.find_first_of(std::string_view("/\0", 2)) != std::string::npos) {
-        diags.error(v.loc,
-                    fmt::format("value {} of \"{}\" cannot go into a file name{}", v.text,
-                                params[k].name, text.empty() ? ": it is empty" : ": it has '/'"),
-                    "use {#} in the output pattern instead of this parameter");
+      const bool dots = text == "." || text == "..";
+      if (text.empty() || dots ||
+          text.find_first_of(std::string_view("/\0", 2)) != std::string::npos) {
+        diags.error(
+            v.loc,
+            fmt::format("value {} of \"{}\" cannot go into a file name{}", v.text, params[k].name,
+                        text.empty() ? ": it is empty"
+                        : dots       ? ": it names a folder"
+                                     : ": it has '/'"),
+            "use {#} in the output pattern instead of this parameter");
         ok = false;
         break;
       }
@@ -711,8 +780,7 @@ std::vector<std::string> sweep_output_paths(std::string_view pattern, FileLoc fi
                                  "pattern",
                                  params[0].name);
     diags.error(
-        FileLoc{first.file, first.line, first.column,
-                uint32_t(std::max<size_t>(pattern.size(), 1))},
+        at(0, std::max<size_t>(pattern.size(), 1)),
         fmt::format("frames {} and {} would both write \"{}\"{}", first_collision.first,
                     first_collision.second, paths[first_collision.second],
                     collisions > 1

@@ -26,6 +26,7 @@
 #include "glint/parse/lexer.h"
 #include "glint/parse/parser.h"
 #include "glint/render/render.h"
+#include "glint/scene/sweep_block.h"
 
 namespace glint::batch {
 
@@ -95,16 +96,6 @@ class SweepRunner {
         m_result.params.push_back(std::move(*p));
       }
     }
-    if (diags().has_errors()) return scene_error();
-    m_result.frames = sweep_frames(m_result.params, m_job.mode, diags());
-    for (const SweepParam& p : m_result.params) {
-      for (const scene::ParamOverride& o : m_job.overrides) {
-        if (o.name == p.name) {
-          diags().error(p.loc, fmt::format("parameter \"{}\" is swept and set with --set", p.name),
-                        "drop the --set, or sweep the one value");
-        }
-      }
-    }
     for (const std::string& m : m_job.manifests) {
       const std::string ext = io::lowercase_extension(m);
       if (ext != ".csv" && ext != ".json") {
@@ -116,16 +107,30 @@ class SweepRunner {
     const auto t_parse = Clock::now();
     std::string error;
     std::optional<uint32_t> file =
-        m_result.sources.load(m_job.scene_path, kNoLoc, parse::kMaxSourceBytes, error);
+        m_job.scene_text
+            ? std::optional<uint32_t>(m_result.sources.add(m_job.scene_path, *m_job.scene_text))
+            : m_result.sources.load(m_job.scene_path, kNoLoc, parse::kMaxSourceBytes, error);
     if (!file) {
       diags().error(kNoLoc,
                     fmt::format("cannot read scene file \"{}\": {}", m_job.scene_path, error));
       return scene_error();
     }
-    m_doc = parse::parse_document(*file, m_result.sources, diags());
+    m_doc = parse::parse_document(*file, m_result.sources, diags(),
+                                  parse::ParseOptions{m_job.include_dirs});
     m_result.timings.parse = ms_since(t_parse);
     if (diags().has_errors()) return scene_error();
     if (!check_declared()) return scene_error();
+    if (!from_block()) return scene_error();
+    m_result.frames = sweep_frames(m_result.params, m_result.mode, diags());
+    for (const SweepParam& p : m_result.params) {
+      for (const scene::ParamOverride& o : m_job.overrides) {
+        if (o.name == p.name) {
+          diags().error(p.loc, fmt::format("parameter \"{}\" is swept and set with --set", p.name),
+                        "drop the --set, or sweep the one value");
+        }
+      }
+    }
+    if (diags().has_errors()) return scene_error();
 
     // The first frame's scene: its output block decides the default pattern, and its
     // visibility is the base every other frame tries to re-shade from.
@@ -135,26 +140,32 @@ class SweepRunner {
     if (!m_base_scene) return scene_error();
     m_result.scene = summarize(*m_base_scene);
 
-    const std::string pattern =
-        m_job.pattern.empty() ? default_sweep_pattern(m_job.scene_path, m_base_scene->output.path)
-                              : m_job.pattern;
-    const uint32_t pattern_file =
-        m_result.sources.add(m_job.pattern.empty() ? "<pattern>" : "<-o>", pattern);
-    m_paths = sweep_output_paths(pattern, FileLoc{pattern_file, 1, 1, 1}, m_job.scene_path,
-                                 m_result.params, m_result.frames, diags());
+    if (!m_job.pattern.empty() || !m_block || !m_block->file) {
+      const std::string pattern = !m_job.pattern.empty() ? m_job.pattern : default_pattern();
+      const uint32_t pattern_file =
+          m_result.sources.add(m_job.pattern.empty() ? "<pattern>" : "<-o>", pattern);
+      m_paths = sweep_output_paths(pattern, FileLoc{pattern_file, 1, 1, 1}, m_job.scene_path,
+                                   m_result.params, m_result.frames, diags());
+    } else {
+      const SweepText& file = *m_block->file;
+      m_paths = sweep_output_paths(
+          file.text, [&file](size_t offset, size_t length) { return file.at(offset, length); },
+          m_job.scene_path, m_result.params, m_result.frames, diags());
+      for (std::string& p : m_paths) p = block_path(p);
+    }
     if (diags().has_errors()) return scene_error();
 
     // The first frame's plan checks the pattern's extension and the colour names once.
     std::vector<OutputPlan> plans =
         plan_outputs(m_job.scene_path, m_base_scene->output, {{m_paths[0], false}}, m_job.bit_depth,
                      m_job.color, diags());
-    if (!m_job.sheet.empty()) {
+    if (!m_sheet.empty()) {
       std::vector<OutputPlan> sheet = plan_outputs(m_job.scene_path, m_base_scene->output,
-                                                   {{m_job.sheet, false}}, 8, m_job.color, diags());
+                                                   {{m_sheet, false}}, 8, m_job.color, diags());
       if (!sheet.empty() && sheet[0].linear) {
-        diags().error(kNoLoc, fmt::format("--sheet \"{}\": a contact sheet is an 8-bit image "
-                                          "(.png, .tif or .jpg)",
-                                          m_job.sheet));
+        diags().error(m_sheet_loc, fmt::format("{} \"{}\": a contact sheet is an 8-bit image "
+                                               "(.png, .tif or .jpg)",
+                                               m_sheet_loc.valid() ? "sheet" : "--sheet", m_sheet));
       } else if (!sheet.empty()) {
         m_sheet_plan = sheet[0];
       }
@@ -178,8 +189,8 @@ class SweepRunner {
     // Folders first, so that a missing one fails before any rendering.
     std::set<std::string> dirs;
     for (const std::string& p : m_paths) dirs.insert(fs::path(p).parent_path().string());
-    if (m_sheet_plan) dirs.insert(fs::path(m_job.sheet).parent_path().string());
-    for (const std::string& m : m_job.manifests) dirs.insert(fs::path(m).parent_path().string());
+    if (m_sheet_plan) dirs.insert(fs::path(m_sheet).parent_path().string());
+    for (const std::string& m : m_manifests) dirs.insert(fs::path(m).parent_path().string());
     for (const std::string& d : dirs) {
       if (d.empty()) continue;
       std::error_code ec;
@@ -197,6 +208,7 @@ class SweepRunner {
   // Every swept name is a `param` of the scene (includes are expanded in the document), said
   // at the --param rather than at the override the builder would see.
   bool check_declared() {
+    if (m_job.param_flags.empty()) return true;
     std::vector<std::string> declared;
     for (const ast::Entry& e : m_doc.root.entries) {
       if (e.key == "param" && !e.values.empty()) declared.push_back(e.values[0].text);
@@ -213,6 +225,48 @@ class SweepRunner {
       ok = false;
     }
     return ok;
+  }
+
+  // The scene's sweep block, and what of it the job's flags leave in place (sweep_run.h).
+  bool from_block() {
+    m_block = scene::read_sweep_block(m_doc, m_job.limits, m_result.sources, diags());
+    if (diags().has_errors()) return false;
+    m_result.mode = m_job.mode;
+    if (m_job.param_flags.empty() && m_block) {
+      std::optional<std::vector<SweepParam>> params = sweep_block_params(*m_block, diags());
+      if (!params) return false;
+      m_result.params = std::move(*params);
+      if (m_block->zip) m_result.mode = SweepMode::zip;
+    }
+    m_sheet = m_job.sheet;
+    if (m_sheet.empty() && m_block && m_block->sheet) {
+      m_sheet = block_path(m_block->sheet->text);
+      m_sheet_loc = m_block->sheet->loc;
+    }
+    m_manifests = m_job.manifests;
+    if (m_manifests.empty() && m_block) {
+      for (const SweepText& m : m_block->manifests) m_manifests.push_back(block_path(m.text));
+    }
+    return true;
+  }
+
+  // A path of the block: relative to the scene file's folder, or under output_dir.
+  std::string block_path(const std::string& path) const {
+    const fs::path base = m_job.output_dir.empty() ? fs::path(m_job.scene_path).parent_path()
+                                                   : fs::path(m_job.output_dir);
+    return (base / path).string();
+  }
+
+  // Without -o or the block's `file`: the output block's file (or SCENE.png) with _{#}; under
+  // output_dir, the name the scene's image would get there (output_plan.h) with _{#}.
+  std::string default_pattern() const {
+    if (m_job.output_dir.empty()) {
+      return default_sweep_pattern(m_job.scene_path, m_base_scene->output.path);
+    }
+    const std::string name = m_base_scene->output.path.empty()
+                                 ? fs::path(m_job.scene_path).stem().string() + ".png"
+                                 : fs::path(m_base_scene->output.path).filename().string();
+    return default_sweep_pattern((fs::path(m_job.output_dir) / "x").string(), name);
   }
 
   bool scene_error() {
@@ -427,8 +481,8 @@ class SweepRunner {
   void write_sheet() {
     if (!m_sheet_plan) return;
     const auto t = Clock::now();
-    m_result.extras.push_back({m_job.sheet});
-    SweepSheetLabels labels = sweep_sheet_labels(m_result.params, m_job.mode, m_result.frames);
+    m_result.extras.push_back({m_sheet});
+    SweepSheetLabels labels = sweep_sheet_labels(m_result.params, m_result.mode, m_result.frames);
     // A failed frame keeps its place as an empty cell of the others' size.
     int w = 1, h = 1;
     for (const io::ContactSheetCell& c : m_cells) {
@@ -457,7 +511,7 @@ class SweepRunner {
       io::WriteOptions wo;
       wo.type = io::PixelType::uint8;
       wo.metadata = {{"glint:version", kVersion}, {"glint:scene", m_job.scene_path}};
-      ok = io::write_image(m_job.sheet, *sheet, wo, diags());
+      ok = io::write_image(m_sheet, *sheet, wo, diags());
     }
     m_result.extras.back().status = ok ? OutputStatus::written : OutputStatus::failed;
     if (!ok) fail(JobStatus::runtime_failure);
@@ -465,9 +519,9 @@ class SweepRunner {
   }
 
   void write_manifests() {
-    for (const std::string& m : m_job.manifests) {
+    for (const std::string& m : m_manifests) {
       const std::string text = io::lowercase_extension(m) == ".json"
-                                   ? manifest_json(m_job.scene_path, m_job.mode, m_result.params,
+                                   ? manifest_json(m_job.scene_path, m_result.mode, m_result.params,
                                                    m_result.frames, m_paths)
                                    : manifest_csv(m_result.params, m_result.frames, m_paths);
       const bool ok = io::write_file_atomic(m, text, diags());
@@ -480,6 +534,10 @@ class SweepRunner {
   SweepResult& m_result;
   tbb::task_arena m_arena;
   ast::Document m_doc;
+  std::optional<SweepBlock> m_block;  // the scene's sweep block
+  std::string m_sheet;                // --sheet, else the block's; empty: none
+  FileLoc m_sheet_loc = kNoLoc;       // the block's sheet string, when it came from there
+  std::vector<std::string> m_manifests;
   std::optional<Scene> m_base_scene;
   std::vector<std::string> m_paths;
   OutputPlan m_base_plan;

@@ -33,6 +33,7 @@
 #pragma once
 
 #include <cstddef>
+#include <functional>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -42,6 +43,7 @@
 #include "glint/core/file_loc.h"
 #include "glint/core/source_manager.h"
 #include "glint/scene/build.h"
+#include "glint/scene/scene.h"
 
 namespace glint::batch {
 
@@ -83,6 +85,16 @@ struct SweepFrame {
   std::vector<size_t> choice;  // per parameter, in parameter order: the index of its value
 };
 
+// Where bytes [offset, offset + length) of a VALUES or pattern text are spelled: in a scene's
+// sweep block, SweepText::at (escapes counted as written); on the command line, locate_from.
+using TextLocator = std::function<FileLoc(size_t offset, size_t length)>;
+// Text spelled on one line from `first`: byte k is at column first.column + k.
+TextLocator locate_from(FileLoc first);
+
+// Parses VALUES, each diagnostic at at(offset, length) of the text it is about.
+std::optional<std::vector<SweepValue>> parse_sweep_values(std::string_view text,
+                                                          const TextLocator& at,
+                                                          Diagnostics& diags);
 // Parses VALUES. `first` is the location of its first character; a diagnostic's column is
 // first.column plus the offset of the character it is about (VALUES is one line). nullopt
 // after an error.
@@ -98,6 +110,18 @@ std::optional<SweepParam> parse_param_flag(const std::string& arg, SourceManager
 // twice, unequal counts in a zip, more than kMaxSweepFrames frames. Empty after an error.
 std::vector<SweepFrame> sweep_frames(const std::vector<SweepParam>& params, SweepMode mode,
                                      Diagnostics& diags);
+
+// The parameters of a scene's sweep block (Scene::sweep, read by scene/sweep_block.h), each
+// VALUES read where the scene spells it. nullopt after an error; every parameter is read.
+std::optional<std::vector<SweepParam>> sweep_block_params(const SweepBlock& block,
+                                                          Diagnostics& diags);
+
+// What `glint check` reports about a scene's sweep block beyond its shape: every VALUES, the
+// frames (a zip's counts, kMaxSweepFrames), `overrides` (--set) of a swept parameter, and the
+// output pattern (its `file`, else the default one: placeholders, two frames with one file).
+// False after an error. Everything a `glint render` of the scene checks before it renders.
+bool check_sweep_block(const Scene& scene, const std::vector<scene::ParamOverride>& overrides,
+                       Diagnostics& diags);
 
 // The overrides that render `frame`: one `--set NAME=text` per parameter.
 std::vector<scene::ParamOverride> frame_overrides(const std::vector<SweepParam>& params,
@@ -117,6 +141,13 @@ std::string default_sweep_pattern(const std::string& scene_path, const std::stri
 // frames with the same (lexically normalised) path, named by their indices. Empty after an
 // error.
 std::vector<std::string> sweep_output_paths(std::string_view pattern, FileLoc first,
+                                            const std::string& scene_path,
+                                            const std::vector<SweepParam>& params,
+                                            const std::vector<SweepFrame>& frames,
+                                            Diagnostics& diags);
+
+// The same, each diagnostic at at(offset, length) of the pattern.
+std::vector<std::string> sweep_output_paths(std::string_view pattern, const TextLocator& at,
                                             const std::string& scene_path,
                                             const std::vector<SweepParam>& params,
                                             const std::vector<SweepFrame>& frames,

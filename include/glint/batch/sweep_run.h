@@ -14,6 +14,7 @@
 // for the contact sheet are read back from the file.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -27,9 +28,16 @@
 
 namespace glint::batch {
 
+// What the command line leaves out comes from the scene's `sweep { }` block, when it has one
+// (format/SPEC.md §17, Overrides): `param_flags` replace the block's `param` entries and its
+// `zip` (then `mode` alone decides); `mode` zip without param_flags turns the block's zip on;
+// `pattern`, `sheet` and `manifests` each replace the block's `file`, `sheet` and every
+// `manifest`. The block's paths are relative to the scene file's folder (or under
+// `output_dir`); the command line's to the current folder.
 struct SweepJob {
   std::string scene_path;
-  std::vector<std::string> param_flags;  // NAME=VALUES of each --param, in order
+  std::optional<std::string> scene_text;  // parsed instead of reading scene_path (stdin)
+  std::vector<std::string> param_flags;   // NAME=VALUES of each --param, in order
   SweepMode mode = SweepMode::grid;
   std::vector<scene::ParamOverride> overrides;  // --set, for every frame; not a swept name
   std::vector<std::string> include_dirs;        // -I, then $GLINT_PATH
@@ -37,6 +45,10 @@ struct SweepJob {
   std::string pattern;        // -o; empty: default_sweep_pattern
   std::string sheet;          // --sheet FILE; empty: none
   std::vector<std::string> manifests;  // --manifest FILE, each .csv or .json
+  // Not empty (`glint batch`'s OUTDIR/REL/, `glint render -o DIR/`): the block's files go under
+  // this folder at their paths relative to the scene file's folder, and the default pattern's
+  // frames get the name the scene's image would get there.
+  std::string output_dir;
   ColorSettings color;
   int bit_depth = 0;  // --bit-depth; 0: the output block's, else the format's default
   int png_compression = io::kFastPngCompression;  // zlib level of PNG frames (not the sheet)
@@ -80,6 +92,7 @@ struct SweepResult {
   Diagnostics diagnostics;  // frame diagnostics in frame order
   SourceManager sources;    // the scene, includes, --param and pattern texts
   std::vector<SweepParam> params;
+  SweepMode mode = SweepMode::grid;  // of the frames run (the block's zip or the flags')
   std::vector<SweepFrame> frames;
   std::vector<SweepFrameResult> frame_results;  // per frame; empty when planning failed
   std::vector<OutputResult> extras;             // the sheet, then the manifests
