@@ -220,14 +220,14 @@ int main(int argc, char** argv) {
   CLI::App* sweep = app.add_subcommand(
       "sweep",
       "Render a scene once per parameter value: a grid or a zip, a contact sheet, a "
-      "manifest");
+      "manifest (from --param, else the scene's sweep block)");
   sweep->add_option("scene", s.scene, "Scene file (.glint)")->required();
   one_per_use(sweep->add_option("--param", s.params,
                                 "Sweep a scene parameter: NAME=1,5,10 (a list), NAME=1:128:8 "
                                 "(8 values, linear), NAME=1:128:log8 (log); may repeat: a grid, "
-                                "the first slowest"))
-      ->type_name("NAME=VALUES")
-      ->required();
+                                "the first slowest; replaces the scene's sweep block's "
+                                "params and zip"))
+      ->type_name("NAME=VALUES");
   sweep->add_flag("--zip", s.zip, "Pair the k-th values of every --param instead of a grid");
   sweep
       ->add_option("-o,--output", s.pattern,

@@ -1,6 +1,7 @@
-// `glint sweep SCENE --param NAME=VALUES ... [--zip] [-o PATTERN] [--sheet FILE]
-// [--manifest FILE]...`: argv -> batch::SweepJob -> run_sweep -> printed diagnostics, "wrote"
-// lines and (--verbose) which frames were re-shaded and why the others were not.
+// `glint sweep SCENE [--param NAME=VALUES ...] [--zip] [-o PATTERN] [--sheet FILE]
+// [--manifest FILE]...` (what the flags leave out from the scene's sweep block): argv ->
+// batch::SweepJob -> run_sweep -> printed diagnostics, "wrote" lines and (--verbose) which frames
+// were re-shaded and why the others were not.
 #include <malloc.h>
 
 #include <cstdio>
@@ -59,11 +60,11 @@ void print_verbose(const batch::SweepJob& job, const batch::SweepResult& r) {
               s.lights);
   std::string shape;
   for (const batch::SweepParam& p : r.params) {
-    if (!shape.empty()) shape += job.mode == batch::SweepMode::zip ? " with " : " x ";
+    if (!shape.empty()) shape += r.mode == batch::SweepMode::zip ? " with " : " x ";
     shape += p.name + " (" + std::to_string(p.values.size()) + ")";
   }
   std::printf("sweep: %zu frames, %s of %s\n", r.frames.size(),
-              job.mode == batch::SweepMode::zip ? "zip" : "grid", shape.c_str());
+              r.mode == batch::SweepMode::zip ? "zip" : "grid", shape.c_str());
   std::vector<size_t> reshaded, up_to_date, failed;
   for (size_t i = 0; i < r.frame_results.size(); ++i) {
     const batch::SweepFrameResult& f = r.frame_results[i];
