@@ -59,6 +59,9 @@ class Expander {
     for (const Entry& e : in) {
       if (e.key == "param") {
         m_params.define(e);
+      } else if (e.key == "sweep") {
+        // Left out with the params it names: the expanded scene is the one image at these
+        // values (format/SPEC.md §19).
       } else if (e.key == "repeat") {
         repeat(e, out, scope);
       } else {

@@ -2,7 +2,7 @@
 // scene renders the sweep, pixel for pixel what `glint sweep` with the same flags writes;
 // `glint sweep` of it takes what its flags leave out from the block; `glint batch` renders
 // every frame and skips up-to-date frames; `glint check` reports the VALUES and the pattern
-// at their characters in the scene; `glint format` keeps the block.
+// at their characters in the scene; `glint format` keeps the block, `glint expand` drops it.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -267,6 +267,17 @@ TEST(SweepBlockCli, FormatWritesTheBlockInTheCanonicalLayout) {
   write_text(d / "t.glint", canonical);
   EXPECT_EQ(run_glint_in(d, "format --check t.glint").code, 0);
   EXPECT_EQ(run_glint_in(d, "check t.glint").code, 0);
+  // expand leaves the block out with the params it names: one image of these values.
+  const GlintRun e = run_glint_in(d, "expand t.glint --set shininess=8");
+  ASSERT_EQ(e.code, 0) << e.err;
+  EXPECT_EQ(e.out,
+            "glint 1\n"
+            "object o {\n"
+            "  icosphere 1\n"
+            "  material {\n"
+            "    shininess 8\n"
+            "  }\n"
+            "}\n");
 }
 
 }  // namespace
