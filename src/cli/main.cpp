@@ -57,7 +57,7 @@ CLI::Option* one_per_use(CLI::Option* o) {
 // The loader's budgets and confinement (format/SPEC.md, Limits), for every command that loads.
 void add_limit_flags(CLI::App* cmd, glint::scene::LoadOptions& l) {
   cmd->add_flag("--allow-outside", l.allow_outside,
-                "Let the scene's output block write outside the scene file's folder");
+                "Let the scene's output and sweep blocks write outside the scene file's folder");
   cmd->add_option("--max-includes", l.max_include_files, "Files one scene may read")
       ->type_name("N");
   cmd->add_option("--max-source-bytes", l.max_source_bytes, "Bytes of scene text in all")

@@ -231,6 +231,16 @@ TEST(SweepBlockCli, CheckReportsTheValuesAtTheirCharacterInTheScene) {
   EXPECT_EQ(r.code, 0) << r.err;
   EXPECT_EQ(r.out, "ok.glint: ok\n");
   EXPECT_FALSE(fs::exists(d / "out"));
+  // The block's paths are confined to the scene's folder unless --allow-outside.
+  write_text(d / "sub/up.glint",
+             std::string(kScene) + "sweep { param x \"0,1\"  sheet \"../up_sheet.png\" }\n");
+  r = run_glint_in(d, "check sub/up.glint");
+  EXPECT_EQ(r.code, 2);
+  EXPECT_EQ(r.err.substr(0, r.err.find('\n')),
+            "sub/up.glint:9:30: error: sweep sheet \"../up_sheet.png\" is outside the scene's "
+            "folder (it resolves to \"" +
+                fs::weakly_canonical(d).generic_string() + "/up_sheet.png\")");
+  EXPECT_EQ(run_glint_in(d, "check sub/up.glint --allow-outside").code, 0);
   // deps: the block reads nothing.
   r = run_glint_in(d, "deps ok.glint");
   EXPECT_EQ(r.code, 0) << r.err;
