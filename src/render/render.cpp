@@ -9,6 +9,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 
@@ -147,6 +148,36 @@ RegionCounts tile_pass(const ShadingState& state, const VisibleFrame& frame,
   return {shaded, covered};
 }
 
+// Fills the frame's seen_* lists from its visibility buffer (after the tile pass).
+void collect_seen(VisibleFrame& f) {
+  std::vector<uint8_t> triangle_seen(f.triangle_object.size(), 0);
+  for (const uint32_t id : f.visibility.ids) {
+    if (id != raster::kEmptySample) triangle_seen[id & raster::kTriangleIdMask] = 1;
+  }
+  std::vector<uint8_t> vertex_seen(f.clip.size(), 0);
+  f.seen_triangles.clear();
+  for (size_t t = 0; t < triangle_seen.size(); ++t) {
+    if (!triangle_seen[t]) continue;
+    f.seen_triangles.push_back(uint32_t(t));
+    for (int k = 0; k < 3; ++k) vertex_seen[f.indices[3 * t + size_t(k)]] = 1;
+  }
+  f.seen_vertices.clear();
+  for (size_t v = 0; v < vertex_seen.size(); ++v) {
+    if (vertex_seen[v]) f.seen_vertices.push_back(uint32_t(v));
+  }
+  // Each object's run: its ranges are disjoint and ascending in object order.
+  const auto begins = [&](const std::vector<uint32_t>& seen, auto first) {
+    std::vector<size_t> b(f.ranges.size() + 1, seen.size());
+    for (size_t o = 0; o < f.ranges.size(); ++o)
+      b[o] = size_t(std::lower_bound(seen.begin(), seen.end(), first(f.ranges[o])) - seen.begin());
+    return b;
+  };
+  f.seen_vertex_begin =
+      begins(f.seen_vertices, [](const ObjectRange& r) { return r.first_vertex; });
+  f.seen_triangle_begin =
+      begins(f.seen_triangles, [](const ObjectRange& r) { return r.first_triangle; });
+}
+
 // Frame-wide arrays a post pass sees that the frame does not keep (made only for post passes).
 struct ViewStorage {
   std::vector<vec3> face_normals;
@@ -233,6 +264,11 @@ void render(const Scene& scene, const RenderOptions& options, RenderResult& resu
     const auto t1 = clock::now();
     setup_pass(scene, *frame);
     const auto t2 = clock::now();
+    // A reused frame's lists are the previous visibility's: this frame lights everything.
+    frame->seen_vertices.clear();
+    frame->seen_triangles.clear();
+    frame->seen_vertex_begin.clear();
+    frame->seen_triangle_begin.clear();
     ShadingState state;
     prepare_shading(scene, options, *frame, state);
     const auto t3 = clock::now();
@@ -245,6 +281,7 @@ void render(const Scene& scene, const RenderOptions& options, RenderResult& resu
     const RegionCounts counts =
         tile_pass(state, *frame, frame->setup.get(), &frame->visibility, result.image,
                   options.keep_weights ? &frame->tile_weights : nullptr);
+    if (options.keep_weights) collect_seen(*frame);
     const auto t4 = clock::now();
     post_passes(scene, options, *frame, result.image);
     const auto t5 = clock::now();
@@ -284,11 +321,18 @@ bool can_reshade(const VisibleFrame& visible, const Scene& b, std::string* why) 
   if (a.width != b.image.width || a.height != b.image.height) return fail("the image size changed");
   if (a.samples != b.image.samples) return fail("the samples per pixel changed");
   if (a.objects.size() != b.objects.size()) return fail("the number of objects changed");
+  // Objects share meshes (a builder makes one per distinct tessellation): each pair of
+  // meshes is compared once.
+  std::vector<std::pair<const geom::Mesh*, const geom::Mesh*>> equal;
   for (size_t i = 0; i < b.objects.size(); ++i) {
     const auto& o = a.objects[i];
     const Object& n = b.objects[i];
-    if (!same_mesh(*o.mesh, *n.mesh) || o.model != n.model || o.cull != n.cull ||
-        o.normals != n.normals)
+    const std::pair<const geom::Mesh*, const geom::Mesh*> pair(o.mesh.get(), n.mesh.get());
+    const bool known = std::find(equal.begin(), equal.end(), pair) != equal.end();
+    if (!known && !same_mesh(*o.mesh, *n.mesh))
+      return fail(fmt::format("the geometry of object \"{}\" changed", n.name));
+    if (!known) equal.push_back(pair);
+    if (o.model != n.model || o.cull != n.cull || o.normals != n.normals)
       return fail(fmt::format("the geometry of object \"{}\" changed", n.name));
   }
   return true;

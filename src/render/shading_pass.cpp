@@ -162,20 +162,31 @@ void prepare_shading(const Scene& scene, const RenderOptions& options, const Vis
 
   // Face- and vertex-lit models (GL's flat and Gouraud) light once per face or vertex, and
   // GL clamps before interpolation; that happens here, in parallel over ranges.
+  // A frame that lists what its visibility sees (a sweep's base frame) has only those lit:
+  // each point's colour depends on that point alone, so the seen ones come out the same.
+  const bool seen_only = !frame.seen_vertex_begin.empty();
   tbb::parallel_for(size_t(0), scene.objects.size(), [&](size_t oi) {
     const auto& s = state.objects[oi];
     const ObjectRange& r = frame.ranges[oi];
     if (s.model->lit_at == shade::LitAt::sample) return;
     const bool vertex = s.model->lit_at == shade::LitAt::vertex;
-    const size_t first = vertex ? r.first_vertex : r.first_triangle;
-    const size_t count = vertex ? r.vertex_count : r.triangle_count;
+    // Positions 0..count of this object's work map to frame vertices (faces) `at(j)`.
+    const std::vector<size_t>& begin = vertex ? frame.seen_vertex_begin : frame.seen_triangle_begin;
+    const uint32_t* seen =
+        seen_only ? (vertex ? frame.seen_vertices : frame.seen_triangles).data() + begin[oi]
+                  : nullptr;
+    const size_t first = seen_only ? 0 : vertex ? r.first_vertex : r.first_triangle;
+    const size_t count = seen_only ? begin[oi + 1] - begin[oi]
+                         : vertex  ? r.vertex_count
+                                   : r.triangle_count;
+    const auto at = [&](size_t j) { return seen ? size_t(seen[j]) : j; };
     tbb::parallel_for(
         tbb::blocked_range<size_t>(first, first + count, kLightingGrain),
         [&](const tbb::blocked_range<size_t>& br) {
           const size_t b0 = br.begin(), n = br.size();
           auto point = [&](bool back) {
             return [&, back](size_t i) {
-              const size_t k = b0 + i;
+              const size_t k = at(b0 + i);
               // face-lit: at the provoking (last) vertex, with the face normal.
               const vec3 p =
                   vertex ? frame.eye_position[k] : frame.eye_position[frame.indices[3 * k + 2]];
@@ -189,21 +200,21 @@ void prepare_shading(const Scene& scene, const RenderOptions& options, const Vis
           if (r.colored) {
             // at the vertex; face-lit: the provoking vertex's colour, as GL_FLAT.
             auto color = [&](size_t i) {
-              const size_t k = b0 + i;
+              const size_t k = at(b0 + i);
               return frame.vertex_color[vertex ? k : frame.indices[3 * k + 2]];
             };
             shade_colored_points(*s.context, *s.model, s.front, n, sc, point(false), color,
-                                 [&](size_t i, vec3 c) { front_out[b0 + i] = c; });
+                                 [&](size_t i, vec3 c) { front_out[at(b0 + i)] = c; });
             if (state.two_sided)
               shade_colored_points(*s.context, *s.model, s.back, n, sc, point(true), color,
-                                   [&](size_t i, vec3 c) { back_out[b0 + i] = c; });
+                                   [&](size_t i, vec3 c) { back_out[at(b0 + i)] = c; });
             return;
           }
           shade_points(*s.context, *s.model, s.front, n, sc, point(false),
-                       [&](size_t i, vec3 c) { front_out[b0 + i] = c; });
+                       [&](size_t i, vec3 c) { front_out[at(b0 + i)] = c; });
           if (state.two_sided)
             shade_points(*s.context, *s.model, s.back, n, sc, point(true),
-                         [&](size_t i, vec3 c) { back_out[b0 + i] = c; });
+                         [&](size_t i, vec3 c) { back_out[at(b0 + i)] = c; });
         });
   });
 }

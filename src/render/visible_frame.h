@@ -57,6 +57,12 @@ class VisibleFrame {
   // With RenderOptions::keep_weights: per tile (row-major), the interpolation weights
   // float(barycentrics) of each of its shading requests in request order; else empty.
   std::vector<std::vector<vec3>> tile_weights;
+  // With keep_weights too: the vertices and triangles some sample of the visibility sees,
+  // ascending (so grouped by object), and where each object's run starts in them (one entry
+  // per object and one past the end). reshade() lights only these for face- and vertex-lit
+  // models: no other lit colour is ever read. Empty otherwise (every vertex and face is lit).
+  std::vector<uint32_t> seen_vertices, seen_triangles;
+  std::vector<size_t> seen_vertex_begin, seen_triangle_begin;
   raster::FrameSetupPtr setup;  // kept only to lend its buffers to the next frame's setup
 };
 

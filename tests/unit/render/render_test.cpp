@@ -229,6 +229,64 @@ TEST(Render, KeptWeightsChangeNeitherTheRenderNorAnyReshade) {
   }
 }
 
+TEST(Render, AReshadeFromAKeptFrameLightsOnlyWhatItSeesAndStaysExact) {
+  // A kept frame lists the vertices and faces its samples see, and re-shading lights only
+  // those. Here one sphere hides behind another (nothing of it seen), one is half off-screen,
+  // and the models swap between vertex-lit, face-lit and per-sample, both sides lit.
+  const Scene s = scene_from(R"(glint 1
+image  { size 96 64 }
+camera { position [0 0 6]  look_at [0 0 0]  fov 40deg }
+lighting { two_sided on }
+light key point { position [2 3 4]  attenuation [1 0.05 0.01] }
+light rim spot { position [-3 1 3]  direction [3 -1 -3]  cutoff 30deg  exponent 8 }
+material a { diffuse [0.8 0.3 0.2]  specular [1 1 1]  shininess 20  back { diffuse [0.2 0.8 0.2] } }
+object front { icosphere 3  scale 1.4  material a  shading gouraud }
+object hidden { icosphere 3  translate [0 0 -3]  scale 0.5  material a  shading flat }
+object edge { icosphere 3  translate [3.2 0 0]  material a  shading flat_provoking }
+object floor { plane 4  translate [0 -1.5 0]  scale 6  material a  shading flat }
+)");
+  RenderOptions keep;
+  keep.keep_weights = true;
+  const RenderResult kept = render(s, keep);
+  EXPECT_TRUE(kept.image.pixels == render(s, {}).image.pixels);
+  FloatImage into;
+  for (float shininess : {1.0f, 7.5f, 128.0f}) {
+    Scene changed = s;
+    for (Object& o : changed.objects) o.front.shininess = o.back->shininess = vec3(shininess);
+    changed.objects[0].shading = shininess < 2.0f ? ShadingModel::flat : ShadingModel::gouraud;
+    changed.objects[1].shading = ShadingModel::gouraud;
+    changed.objects[2].shading = shininess > 100.0f ? ShadingModel::phong : ShadingModel::gouraud;
+    changed.objects[3].shading = ShadingModel::flat_provoking;
+    const FloatImage full = render(changed, {}).image;
+    reshade(*kept.visible, changed, {}, into);
+    EXPECT_TRUE(into.pixels == full.pixels) << "shininess " << shininess;
+    // A reshade from a frame that keeps no lists lights everything: the same image.
+    EXPECT_TRUE(reshade(*render(s, {}).visible, changed, {}).pixels == full.pixels);
+  }
+}
+
+TEST(Render, ReshadeComparesEveryObjectsMeshEvenWhenMeshesAreShared) {
+  // Both objects share one icosphere in the kept frame; in the new scene only the second
+  // one's mesh differs (same pair of meshes for the first, a new pair for the second).
+  const char* text = R"(glint 1
+image  { size 32 24 }
+camera { position [0 0 5] }
+light key point { position [1 2 3] }
+object a { icosphere 2  translate [-1 0 0] }
+object b { icosphere N  translate [1 0 0] }
+)";
+  auto with = [&](int n) {
+    std::string t = text;
+    t.replace(t.find('N'), 1, std::to_string(n));
+    return scene_from(t);
+  };
+  const RenderResult first = render(with(2), {});
+  std::string why;
+  EXPECT_TRUE(can_reshade(*first.visible, with(2), &why));
+  EXPECT_FALSE(can_reshade(*first.visible, with(1), &why));
+  EXPECT_EQ(why, "the geometry of object \"b\" changed");
+}
+
 TEST(Render, ReshadeRefusesGeometryChanges) {
   const Scene s = scene_from(busy(1));
   RenderResult first = render(s, {});
