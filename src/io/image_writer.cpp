@@ -82,23 +82,43 @@ const char* allowed_types(Format f) {
 // and no out-of-range float is converted to int. In (0, kMax) the rounding is lround's
 // without the libm call: v - trunc(v) is exact for v < 2^23, so "fraction >= 0.5" is the tie
 // rule itself.
+// Written as clamps then one rounding, without branches, so the packing loops vectorize: v
+// clamped to [0, kMax] (NaN to 0) rounds to 0 below and to kMax above, as the two early
+// returns of the rule would give.
 template <typename T>
 T quantize(float x) {
   constexpr float kMax = float(T(~T(0)));
-  const float v = x * kMax;
-  if (!(v > 0.f)) return 0;
-  if (v >= kMax) return T(~T(0));
+  float v = x * kMax;
+  v = v > 0.f ? v : 0.f;
+  v = v < kMax ? v : kMax;
   const int whole = int(v);
   return T(whole + int(v - float(whole) >= 0.5f));
 }
 
-// The channels `index` (R, G, B and maybe A) of every pixel, quantised.
+// The channels `index` (R, G, B and maybe A) of every pixel, quantised. The first M channels
+// in order (RGB or RGBA of an RGBA image, the common case) take a loop with constant bounds.
+template <typename T, size_t M>
+bool pack_leading(const FloatImage& img, const std::vector<int>& index, std::vector<T>& out) {
+  if (index.size() != M) return false;
+  for (size_t k = 0; k < M; ++k)
+    if (index[k] != int(k)) return false;
+  const size_t n = size_t(img.width) * size_t(img.height);
+  const size_t stride = size_t(img.channels());
+  const float* in = img.pixels.data();
+  T* o = out.data();
+  for (size_t i = 0; i < n; ++i) {
+    for (size_t k = 0; k < M; ++k) o[M * i + k] = quantize<T>(in[i * stride + k]);
+  }
+  return true;
+}
+
 template <typename T>
 std::vector<T> pack_channels(const FloatImage& img, const std::vector<int>& index) {
   const size_t n = size_t(img.width) * size_t(img.height);
   const size_t stride = size_t(img.channels());
   const size_t m = index.size();
   std::vector<T> out(m * n);
+  if (pack_leading<T, 3>(img, index, out) || pack_leading<T, 4>(img, index, out)) return out;
   for (size_t i = 0; i < n; ++i) {
     for (size_t k = 0; k < m; ++k) {
       out[m * i + k] = quantize<T>(img.pixels[i * stride + size_t(index[k])]);
