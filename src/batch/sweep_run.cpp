@@ -279,9 +279,10 @@ class SweepRunner {
     // in memory at once, and no frame pays for a fresh frame-sized allocation.
     const auto worker = [&] {
       FloatImage image;
+      std::shared_ptr<render::ReshadeBuffers> buffers;  // and its re-shade buffers
       for (size_t i = next++; i < n; i = next++) {
         try {
-          run_frame(i, image);
+          run_frame(i, image, buffers);
         } catch (const std::bad_alloc&) {
           m_work[i].diags.error(kNoLoc, fmt::format("frame {}: out of memory", i),
                                 "lower -j, the image size or the samples per pixel");
@@ -309,7 +310,7 @@ class SweepRunner {
     }
   }
 
-  void run_frame(size_t i, FloatImage& image) {
+  void run_frame(size_t i, FloatImage& image, std::shared_ptr<render::ReshadeBuffers>& buffers) {
     SweepFrameResult& r = m_result.frame_results[i];
     FrameWork& work = m_work[i];
     r.file = m_paths[i];
@@ -368,7 +369,7 @@ class SweepRunner {
       image = b.image;
     } else if (m_job.reshade && b.visible && render::can_reshade(*b.visible, scene, &why)) {
       const auto t = Clock::now();
-      render::reshade(*b.visible, scene, render_options(), image);
+      render::reshade(*b.visible, scene, render_options(), image, buffers);
       add_time(m_result.timings.reshade, ms_since(t));
       r.path = FramePath::reshaded;
     } else {

@@ -126,15 +126,19 @@ void setup_pass(const Scene& scene, VisibleFrame& frame) {
 // tiles: one task per tile; with `rasterize`, rasterize its bin into `target` (the frame's
 // own visibility buffer) first, then shade it while it is still in cache.
 // `keep`: the frame's tile_weights to fill (one entry per tile already); `kept`: to read.
+using TileScratches = tbb::enumerable_thread_specific<TileScratch>;
+
 RegionCounts tile_pass(const ShadingState& state, const VisibleFrame& frame,
                        const raster::FrameSetup* rasterize, raster::VisibilityBuffer* target,
-                       FloatImage& image, std::vector<std::vector<vec3>>* keep = nullptr) {
+                       FloatImage& image, std::vector<std::vector<vec3>>* keep = nullptr,
+                       TileScratches* reused = nullptr) {
   const int ts = raster::kTileSize;
   const int tiles_x = (image.width + ts - 1) / ts;
   const std::vector<std::vector<vec3>>* kept =
       !keep && !frame.tile_weights.empty() ? &frame.tile_weights : nullptr;
   std::atomic<size_t> shaded{0}, covered{0};
-  tbb::enumerable_thread_specific<TileScratch> scratch;
+  TileScratches own;
+  TileScratches& scratch = reused ? *reused : own;
   for_each_tile(image.width, image.height, [&](int tx, int ty) {
     if (rasterize) raster::rasterize_tile(*rasterize, tx, ty, *target);
     const size_t tile = size_t(ty) * size_t(tiles_x) + size_t(tx);
@@ -344,17 +348,38 @@ FloatImage reshade(const VisibleFrame& visible, const Scene& scene, const Render
   return image;
 }
 
+struct ReshadeBuffers {
+  FrameVector<vec3> vertex_front, vertex_back, face_front, face_back;
+  TileScratches tiles;
+};
+
 void reshade(const VisibleFrame& visible, const Scene& scene, const RenderOptions& options,
              FloatImage& image) {
+  std::shared_ptr<ReshadeBuffers> buffers;
+  reshade(visible, scene, options, image, buffers);
+}
+
+void reshade(const VisibleFrame& visible, const Scene& scene, const RenderOptions& options,
+             FloatImage& image, std::shared_ptr<ReshadeBuffers>& buffers) {
   std::string why;
   if (!can_reshade(visible, scene, &why))
     throw Error("cannot re-shade from stored visibility: " + why);
+  if (!buffers) buffers = std::make_shared<ReshadeBuffers>();
   resize_image(image, scene, options);
   in_arena(options, [&] {
     ShadingState state;
+    // prepare_shading resizes them: the capacity stays, the contents are written again.
+    const auto lend = [&] {
+      std::swap(state.vertex_front, buffers->vertex_front);
+      std::swap(state.vertex_back, buffers->vertex_back);
+      std::swap(state.face_front, buffers->face_front);
+      std::swap(state.face_back, buffers->face_back);
+    };
+    lend();
     prepare_shading(scene, options, visible, state);
-    tile_pass(state, visible, nullptr, nullptr, image);
+    tile_pass(state, visible, nullptr, nullptr, image, nullptr, &buffers->tiles);
     post_passes(scene, options, visible, image);
+    lend();  // back to the buffers
   });
 }
 

@@ -87,4 +87,15 @@ FloatImage reshade(const VisibleFrame& visible, const Scene& scene, const Render
 void reshade(const VisibleFrame& visible, const Scene& scene, const RenderOptions& options,
              FloatImage& image);
 
+// What one reshade() leaves for the next: its frame-sized lit vertex and face colours and its
+// per-thread tile buffers, so that frame after frame of a sweep writes into memory already
+// faulted in instead of fresh pages. Opaque; one per caller thread (not shared by concurrent
+// reshades).
+struct ReshadeBuffers;
+
+// The same as reshade(visible, scene, options, image), reusing `buffers` (made on the first
+// call when null). The image does not depend on them.
+void reshade(const VisibleFrame& visible, const Scene& scene, const RenderOptions& options,
+             FloatImage& image, std::shared_ptr<ReshadeBuffers>& buffers);
+
 }  // namespace glint::render

@@ -250,6 +250,7 @@ object floor { plane 4  translate [0 -1.5 0]  scale 6  material a  shading flat 
   const RenderResult kept = render(s, keep);
   EXPECT_TRUE(kept.image.pixels == render(s, {}).image.pixels);
   FloatImage into;
+  std::shared_ptr<ReshadeBuffers> buffers;
   for (float shininess : {1.0f, 7.5f, 128.0f}) {
     Scene changed = s;
     for (Object& o : changed.objects) o.front.shininess = o.back->shininess = vec3(shininess);
@@ -258,8 +259,9 @@ object floor { plane 4  translate [0 -1.5 0]  scale 6  material a  shading flat 
     changed.objects[2].shading = shininess > 100.0f ? ShadingModel::phong : ShadingModel::gouraud;
     changed.objects[3].shading = ShadingModel::flat_provoking;
     const FloatImage full = render(changed, {}).image;
-    reshade(*kept.visible, changed, {}, into);
+    reshade(*kept.visible, changed, {}, into, buffers);  // buffers from the frame before
     EXPECT_TRUE(into.pixels == full.pixels) << "shininess " << shininess;
+    EXPECT_NE(buffers, nullptr);
     // A reshade from a frame that keeps no lists lights everything: the same image.
     EXPECT_TRUE(reshade(*render(s, {}).visible, changed, {}).pixels == full.pixels);
   }
