@@ -35,10 +35,6 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-// Encoded frames a sweep holds while the image library is still loading in the background
-// (io::preload_image_module), so that rendering goes on meanwhile: at most this much memory.
-constexpr size_t kMaxDeferredBytes = size_t(128) << 20;
-
 double ms_since(Clock::time_point t) {
   return std::chrono::duration<double, std::milli>(Clock::now() - t).count();
 }
@@ -286,7 +282,6 @@ class SweepRunner {
       std::shared_ptr<render::ReshadeBuffers> buffers;  // and its re-shade buffers
       for (size_t i = next++; i < n; i = next++) {
         try {
-          write_deferred(false);
           run_frame(i, image, buffers);
         } catch (const std::bad_alloc&) {
           m_work[i].diags.error(kNoLoc, fmt::format("frame {}: out of memory", i),
@@ -309,7 +304,6 @@ class SweepRunner {
       for (std::thread& t : pool) t.join();
     }
     m_base = {};  // the visibility is no longer needed
-    write_deferred(true);
     for (size_t i = 0; i < n; ++i) {
       diags().append(m_work[i].diags);
       if (m_result.frame_results[i].path == FramePath::failed) fail(m_work[i].status);
@@ -405,14 +399,9 @@ class SweepRunner {
     w.metadata.push_back({"oiio:ColorSpace", colorspace});
     bool ok = false;
     if (plan.linear) {
-      if (m_sheet_plan) {
-        FloatImage display = image;
-        m_sheet_processor->apply(display);
-        add_cell(i, display);
-      }
-      if (defer(i, image, w, plan.loc)) return;
       ok = io::write_image(r.file, image, w, work.diags, plan.loc);
       add_time(m_result.timings.write, ms_since(t_write));
+      if (m_sheet_plan) m_sheet_processor->apply(image);
     } else {
       if (alpha) image = unpremultiplied(image);
       processor->apply(image);  // R, G, B only
@@ -423,56 +412,12 @@ class SweepRunner {
       add_time(m_result.timings.colour, ms_since(t_write));
       const auto t_file = Clock::now();
       w.metadata.push_back({"glint:output_transform", processor->label()});
-      if (m_sheet_plan) add_cell(i, image);
-      if (defer(i, image, w, plan.loc)) return;
       ok = io::write_image(r.file, image, w, work.diags, plan.loc);
       add_time(m_result.timings.write, ms_since(t_file));
     }
-    finish_write(i, ok);
-  }
-
-  void finish_write(size_t i, bool ok) {
-    SweepFrameResult& r = m_result.frame_results[i];
+    if (m_sheet_plan) add_cell(i, image);
     r.status = ok ? OutputStatus::written : OutputStatus::failed;
-    if (!ok) {
-      r.path = FramePath::failed;
-      m_work[i].status = JobStatus::runtime_failure;
-    }
-  }
-
-  // While the image library still loads, frame i's finished image waits (moved out of
-  // `image`) instead of its worker, within kMaxDeferredBytes. True when deferred.
-  bool defer(size_t i, FloatImage& image, io::WriteOptions& w, FileLoc loc) {
-    if (!io::image_module_preloading()) return false;
-    const size_t bytes = image.pixels.size() * sizeof(float);
-    const std::lock_guard<std::mutex> lock(m_deferred_mutex);
-    if (m_deferred_bytes + bytes > kMaxDeferredBytes) return false;
-    m_deferred_bytes += bytes;
-    m_deferred.push_back({i, std::move(image), std::move(w), loc});
-    image = {};
-    return true;
-  }
-
-  // Writes the deferred frames, in frame order: `all` after the last frame, else only once
-  // the library has loaded (a worker between frames). Each frame writes its own file, with
-  // its own diagnostics, so the order changes nothing but when.
-  void write_deferred(bool all) {
-    if (!all && io::image_module_preloading()) return;
-    std::vector<Deferred> pending;
-    {
-      const std::lock_guard<std::mutex> lock(m_deferred_mutex);
-      pending.swap(m_deferred);
-      m_deferred_bytes = 0;
-    }
-    std::sort(pending.begin(), pending.end(),
-              [](const Deferred& a, const Deferred& b) { return a.frame < b.frame; });
-    for (Deferred& d : pending) {
-      const auto t = Clock::now();
-      const std::string& file = m_result.frame_results[d.frame].file;
-      const bool ok = io::write_image(file, d.image, d.options, m_work[d.frame].diags, d.loc);
-      add_time(m_result.timings.write, ms_since(t));
-      finish_write(d.frame, ok);
-    }
+    if (!ok) r.path = FramePath::failed;
   }
 
   void add_cell(size_t i, const FloatImage& display) {
@@ -547,15 +492,6 @@ class SweepRunner {
   std::once_flag m_base_once;
   render::RenderResult m_base;
   std::vector<FrameWork> m_work;
-  struct Deferred {
-    size_t frame;
-    FloatImage image;
-    io::WriteOptions options;
-    FileLoc loc;
-  };
-  std::mutex m_deferred_mutex;
-  std::vector<Deferred> m_deferred;
-  size_t m_deferred_bytes = 0;
   std::vector<io::ContactSheetCell> m_cells;
 };
 
