@@ -9,7 +9,6 @@
 
 #include <algorithm>
 #include <cstdio>
-#include <cstdlib>
 #include <cstring>
 #include <exception>
 #include <new>
@@ -352,23 +351,12 @@ int main(int argc, char** argv) {
       CLI::App* cmd = *render ? render : *batch ? batch : sweep;
       RenderFlags& f = *render ? r.flags : *batch ? b.flags : s.flags;
       finish_render_flags(cmd, f);
-      // These commands write images: load the image library (a few hundred shared
-      // libraries, most of a small render's time) while the scenes parse and render. A failed
-      // load is still reported at the first write; check, deps and --version never load it.
-      glint::io::preload_image_module();
       // oneTBB caps workers at the core count and warns about larger requests; --threads N
       // asks for N, and the image is the same at any N, so allow it quietly.
       const tbb::global_control workers(
           tbb::global_control::max_allowed_parallelism,
           size_t(std::max(f.threads, tbb::info::default_concurrency())));
-      const int rc = *render ? run_render(r) : *batch ? run_batch(b) : run_sweep(s);
-      // Nothing was written (a scene error, say) and the preload still runs: exit without
-      // waiting for it. Output is flushed; no temporary file is in flight after a command.
-      if (glint::io::image_module_preloading()) {
-        std::fflush(nullptr);
-        std::_Exit(rc);
-      }
-      return rc;
+      return *render ? run_render(r) : *batch ? run_batch(b) : run_sweep(s);
     }
     if (*deps) return run_deps(d);
     if (*format) return run_format(fa);

@@ -1,18 +1,13 @@
-// Finds and loads the OpenImageIO module (io/oiio_module.h) with dlopen, once per process:
-// on the first use, or earlier on a background thread (preload_image_module()). Never unloads
-// it: OIIO keeps threads and static objects alive until exit.
+// Finds and loads the OpenImageIO module (io/oiio_module.h) with dlopen, once per process.
+// Never unloads it: OIIO keeps threads and static objects alive until exit.
 #include <dlfcn.h>
 
-#include <atomic>
 #include <cstdlib>
 #include <filesystem>
-#include <future>
-#include <mutex>
 #include <string>
 #include <system_error>
 #include <vector>
 
-#include "glint/io/image_writer.h"
 #include "glint/io/oiio_version.h"
 #include "io/oiio_module.h"
 
@@ -101,48 +96,6 @@ Loaded load() {
                        " to the path of " + kOiioModuleFile + ")"};
 }
 
-// The one load of the process. Whoever comes first decides how it runs: preload starts it on
-// a thread of its own, a first use without a preload loads on the caller's thread. Everyone
-// else waits on the same shared future, so the outcome (module or reason) is the same for all.
-class Loader {
- public:
-  static Loader& get() {
-    static Loader loader;  // thread-safe, once
-    return loader;
-  }
-
-  void start(bool background) {
-    std::call_once(m_once, [&] {
-      if (background) {
-        m_running = true;
-        m_loaded = std::async(std::launch::async, [this] {
-                     Loaded l = load();
-                     m_running = false;
-                     return l;
-                   }).share();
-      } else {
-        std::promise<Loaded> done;
-        done.set_value(load());
-        m_loaded = done.get_future().share();
-      }
-    });
-  }
-
-  bool running() const { return m_running; }
-
-  const Loaded& wait() {
-    start(false);
-    return m_loaded.get();
-  }
-
- private:
-  std::once_flag m_once;
-  std::atomic<bool> m_running{false};  // a background load has not finished yet
-  // An async future's last owner joins its thread: a process that ends while the preload is
-  // still running waits for it at exit instead of unmapping libraries under it.
-  std::shared_future<Loaded> m_loaded;
-};
-
 }  // namespace
 
 const char* oiio_build_version() {
@@ -150,17 +103,9 @@ const char* oiio_build_version() {
 }
 
 const OiioModule* oiio_module(std::string& why) {
-  const Loaded& loaded = Loader::get().wait();
+  static const Loaded loaded = load();  // thread-safe, once
   if (loaded.module == nullptr) why = loaded.why;
   return loaded.module;
-}
-
-void preload_image_module() {
-  Loader::get().start(true);
-}
-
-bool image_module_preloading() {
-  return Loader::get().running();
 }
 
 }  // namespace glint::io

@@ -64,16 +64,6 @@ std::optional<PixelType> pixel_type_for_bits(const std::string& path, int bits);
 // "uint8", "uint16", "half", "float"
 const char* to_string(PixelType type);
 
-// Starts loading the image library (OpenImageIO, a few hundred shared libraries) on a
-// background thread and returns at once, so that a command that will read or write images
-// overlaps that load with parsing and rendering. The first read or write waits for it and
-// reports a failed load exactly as without the preload. Calling it again does nothing; a
-// process that never writes an image need not call it (and then never loads the library).
-void preload_image_module();
-// True while a preload is still loading. A process that ends then would wait for the load at
-// exit (its destructors cannot run under a half-loaded library); the CLI leaves at once then.
-bool image_module_preloading();
-
 // Which channels go to the file:
 //   EXR: all of them, in order (beauty plus layers such as "diffuse.R"), zip compression.
 //   PNG, JPEG, TIFF: R, G, B (looked up by name); PNG and TIFF also A, straight, when

@@ -12,8 +12,6 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
-#include <thread>
-#include <vector>
 
 #include "glint/io/image_writer.h"
 #include "io/oiio_module.h"
@@ -91,44 +89,6 @@ TEST(OiioModule, RenderWithoutTheModuleFailsNamingItsPath) {
                        "\": cannot load the image module ($GLINT_OIIO_MODULE): " + kMissing +
                        ": cannot open shared object file: No such file or directory\n");
   EXPECT_FALSE(fs::exists(png));
-}
-
-TEST(OiioModule, ASceneErrorIsAllARenderReportsWhileItsPreloadFails) {
-  // render starts loading the module as soon as its command line is parsed; a scene that
-  // fails before any write says only its own error, and the failed load is never reported.
-  const fs::path dir = scratch();
-  std::ofstream(dir / "broken.glint") << "glint 1\nimage { size 8 6 }\nobject o { icosphere 1\n";
-  const fs::path png = dir / "broken.png";
-  const Outcome r = glint_without_module("render '" + (dir / "broken.glint").string() + "' -o '" +
-                                         png.string() + "'");
-  EXPECT_EQ(r.code, 2);
-  EXPECT_EQ(r.err, (dir / "broken.glint").string() +
-                       ":3:10: error: unterminated object block: missing '}'\n"
-                       "    3 | object o { icosphere 1\n"
-                       "      |          ^\n"
-                       "hint: the block opened here is not closed before the end of the file\n");
-  EXPECT_FALSE(fs::exists(png));
-}
-
-TEST(OiioModule, PreloadsAndFirstUsesOnManyThreadsShareOneLoad) {
-  if (std::getenv("GLINT_OIIO_MODULE") != nullptr) GTEST_SKIP() << "GLINT_OIIO_MODULE is set";
-  constexpr int kThreads = 8;
-  std::vector<const io::OiioModule*> seen(kThreads, nullptr);
-  std::vector<std::thread> threads;
-  for (int t = 0; t < kThreads; ++t) {
-    threads.emplace_back([&seen, t] {
-      if (t % 2 == 0) io::preload_image_module();
-      std::string why;
-      seen[size_t(t)] = io::oiio_module(why);
-      EXPECT_EQ(why, "");
-    });
-  }
-  for (std::thread& t : threads) t.join();
-  io::preload_image_module();  // after the load: nothing happens
-  std::string why;
-  const io::OiioModule* m = io::oiio_module(why);
-  ASSERT_NE(m, nullptr) << why;
-  for (const io::OiioModule* s : seen) EXPECT_EQ(s, m);
 }
 
 // In this process the module comes from the build tree (GLINT_OIIO_MODULE unset by ctest).
