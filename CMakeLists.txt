@@ -46,6 +46,13 @@ if(GLINT_TSAN)
   endif()
   target_compile_options(glint_warnings INTERFACE -fsanitize=thread -fno-omit-frame-pointer -g)
   target_link_options(glint_warnings INTERFACE -fsanitize=thread)
+  # glint/core/parallel.h: std::thread stand-ins for the TBB calls (TSan cannot see inside
+  # Debian's uninstrumented libtbb), and TBB is not linked.
+  target_compile_definitions(glint_warnings INTERFACE GLINT_TSAN)
+  find_package(Threads REQUIRED)
+  set(glint_parallel Threads::Threads)
+else()
+  set(glint_parallel TBB::tbb)  # glint/core/parallel.h
 endif()
 if(CMAKE_BUILD_TYPE STREQUAL "Release")
   # -march is not used: binaries must run on any x86-64 CI machine.
@@ -71,11 +78,11 @@ endfunction()
 
 glint_module(core DEPS fmt::fmt)
 glint_module(parse DEPS glint_core)
-glint_module(geom DEPS glint_core TBB::tbb)
+glint_module(geom DEPS glint_core ${glint_parallel})
 glint_module(scene DEPS glint_parse glint_geom glint_io)
-glint_module(raster DEPS glint_core TBB::tbb)
+glint_module(raster DEPS glint_core ${glint_parallel})
 glint_module(shade DEPS glint_scene)
-glint_module(render DEPS glint_raster glint_shade glint_scene TBB::tbb)
+glint_module(render DEPS glint_raster glint_shade glint_scene ${glint_parallel})
 glint_module(color DEPS glint_core PkgConfig::OCIO)
 glint_module(io DEPS glint_core TinyGLTF::TinyGLTF ${CMAKE_DL_LIBS})
 # OpenImageIO (~260 shared libraries on Debian, 0.3-0.5 s to load) lives in a module that io/

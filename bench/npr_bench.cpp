@@ -12,10 +12,9 @@
 #include <cstdint>
 #include <vector>
 
-#include <tbb/parallel_for.h>
-#include <tbb/task_arena.h>
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "glint/core/parallel.h"
 #include "glint/geom/adjacency.h"
 #include "glint/geom/edges.h"
 #include "glint/geom/primitives.h"
@@ -28,6 +27,7 @@ using glint::mat4;
 using glint::vec3;
 using glint::vec4;
 namespace geom = glint::geom;
+namespace par = glint::par;
 namespace raster = glint::raster;
 
 constexpr int kWidth = 1920, kHeight = 1080;
@@ -74,14 +74,14 @@ raster::VisibilityBuffer visibility(int samples) {
   raster::FrameSetupPtr s = raster::setup(in);
   raster::VisibilityBuffer v = raster::make_visibility(kWidth, kHeight, samples);
   const int tx = raster::tile_count_x(*s), ty = raster::tile_count_y(*s);
-  tbb::parallel_for(0, tx * ty, [&](int t) { raster::rasterize_tile(*s, t % tx, t / tx, v); });
+  par::parallel_for(0, tx * ty, [&](int t) { raster::rasterize_tile(*s, t % tx, t / tx, v); });
   return v;
 }
 
 // Classifies every object's edges, in parallel over objects (each call parallel inside).
 void classify_all(const Frame& f, std::vector<std::vector<geom::ClassifiedEdge>>& out) {
   out.resize(f.translate.size());
-  tbb::parallel_for(size_t(0), f.translate.size(), [&](size_t o) {
+  par::parallel_for(size_t(0), f.translate.size(), [&](size_t o) {
     geom::EdgeQuery q;
     q.view.eye = f.eye - f.translate[o];  // the inverse of a translation
     q.crease_angle_deg = 30.0f;
@@ -91,7 +91,7 @@ void classify_all(const Frame& f, std::vector<std::vector<geom::ClassifiedEdge>>
 
 void BM_ClassifyEdges(benchmark::State& state) {
   const Frame& f = frame();
-  tbb::task_arena arena(int(state.range(0)));
+  par::task_arena arena(int(state.range(0)));
   std::vector<std::vector<geom::ClassifiedEdge>> out;
   for (auto _ : state) {
     arena.execute([&] { classify_all(f, out); });
@@ -113,7 +113,7 @@ void BM_LinePass(benchmark::State& state) {
   image.width = kWidth, image.height = kHeight;
   image.channel_names = {"R", "G", "B", "A"};
   image.pixels.assign(size_t(kWidth) * kHeight * 4, 0.5f);
-  tbb::task_arena arena(int(state.range(0)));
+  par::task_arena arena(int(state.range(0)));
   std::vector<std::vector<geom::ClassifiedEdge>> edges;
   std::vector<raster::LineSegment> segments;
   const uint32_t nv = uint32_t(f.mesh.vertex_count()), nt = uint32_t(f.mesh.triangle_count());

@@ -11,16 +11,16 @@
 #include <utility>
 #include <vector>
 
-#include <tbb/parallel_for.h>
-#include <tbb/task_arena.h>
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "glint/core/parallel.h"
 #include "glint/raster/raster.h"
 
 namespace {
 
 using glint::vec3;
 using glint::vec4;
+namespace par = glint::par;
 namespace raster = glint::raster;
 
 struct Icosphere {
@@ -98,12 +98,12 @@ const Scene& scene() {
 
 void rasterize_all(const raster::FrameSetup& s, raster::VisibilityBuffer& v) {
   const int tx = raster::tile_count_x(s), ty = raster::tile_count_y(s);
-  tbb::parallel_for(0, tx * ty, [&](int t) { raster::rasterize_tile(s, t % tx, t / tx, v); });
+  par::parallel_for(0, tx * ty, [&](int t) { raster::rasterize_tile(s, t % tx, t / tx, v); });
 }
 
 void BM_SetupAndBinning(benchmark::State& state) {
   const Scene& sc = scene();
-  tbb::task_arena arena(int(state.range(0)));
+  par::task_arena arena(int(state.range(0)));
   size_t kept = 0;
   for (auto _ : state) {
     arena.execute([&] {
@@ -119,7 +119,7 @@ BENCHMARK(BM_SetupAndBinning)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->Us
 
 void BM_RasterizeTiles(benchmark::State& state) {
   const Scene& sc = scene();
-  tbb::task_arena arena(int(state.range(0)));
+  par::task_arena arena(int(state.range(0)));
   raster::FrameSetupPtr s;
   arena.execute([&] { s = raster::setup(sc.input); });
   raster::VisibilityBuffer v = raster::make_visibility(1920, 1080, 1);
@@ -136,7 +136,7 @@ BENCHMARK(BM_RasterizeTiles)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->Use
 // Setup, binning and rasterization into a fresh buffer: what a frame costs the render driver.
 void BM_Frame(benchmark::State& state) {
   const Scene& sc = scene();
-  tbb::task_arena arena(int(state.range(0)));
+  par::task_arena arena(int(state.range(0)));
   for (auto _ : state) {
     arena.execute([&] {
       raster::FrameSetupPtr s = raster::setup(sc.input);

@@ -2,8 +2,6 @@
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
-#include <tbb/info.h>
-#include <tbb/task_arena.h>
 
 #include <algorithm>
 #include <atomic>
@@ -20,6 +18,7 @@
 #include "glint/batch/job.h"
 #include "glint/color/color_pipeline.h"
 #include "glint/core/error.h"
+#include "glint/core/parallel.h"
 #include "glint/core/version.h"
 #include "glint/io/contact_sheet.h"
 #include "glint/io/image_writer.h"
@@ -70,7 +69,7 @@ class SweepRunner {
   SweepRunner(const SweepJob& job, SweepResult& result)
       : m_job(job),
         m_result(result),
-        m_arena(job.threads > 0 ? job.threads : tbb::info::default_concurrency()) {}
+        m_arena(job.threads > 0 ? job.threads : par::info::default_concurrency()) {}
 
   void run() {
     const auto t0 = Clock::now();
@@ -478,7 +477,7 @@ class SweepRunner {
 
   const SweepJob& m_job;
   SweepResult& m_result;
-  tbb::task_arena m_arena;
+  par::task_arena m_arena;
   ast::Document m_doc;
   std::optional<Scene> m_base_scene;
   std::vector<std::string> m_paths;

@@ -1,6 +1,5 @@
 // `glint batch`: plan (folders, include rule, shard), run the jobs -j at a time, show
 // progress, summarise, write the report.
-#include <tbb/info.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -12,6 +11,7 @@
 #include "cli/job_printing.h"
 #include "glint/batch/batch_plan.h"
 #include "glint/batch/batch_run.h"
+#include "glint/core/parallel.h"
 #include "glint/io/image_writer.h"
 
 namespace glint::cli {
@@ -119,7 +119,7 @@ int run_batch(const BatchArgs& args) {
   }
 
   const int total_threads =
-      args.flags.threads ? args.flags.threads : tbb::info::default_concurrency();
+      args.flags.threads ? args.flags.threads : par::info::default_concurrency();
   base.threads = batch::threads_per_job(total_threads, args.jobs);
   base.skip_up_to_date = !args.force;
   base.create_directories = true;

@@ -1,9 +1,6 @@
 // glint's command line: parses flags with CLI11, installs the interrupt handler and dispatches
 // to the subcommands.
 #include <signal.h>
-#include <tbb/global_control.h>
-#include <tbb/info.h>
-#include <tbb/version.h>
 #include <unistd.h>
 #include <CLI/CLI.hpp>
 
@@ -18,6 +15,7 @@
 #include "cli/commands.h"
 #include "glint/color/color_pipeline.h"
 #include "glint/core/diagnostic.h"
+#include "glint/core/parallel.h"
 #include "glint/core/version.h"
 #include "glint/io/image_writer.h"
 #include "glint/io/oiio_version.h"
@@ -127,8 +125,7 @@ std::string version_text() {
   return std::string("glint ") + glint::kVersion + " (commit " + GLINT_GIT_COMMIT +
          ")\nscene format: glint " + std::to_string(glint::kFormatVersion) + "\nOpenImageIO " +
          glint::io::oiio_build_version() + " (image module, loaded on first use)\nOpenColorIO " +
-         glint::color::ocio_version() + "\noneTBB " + TBB_runtime_version() + " (interface " +
-         std::to_string(TBB_runtime_interface_version()) + ")";
+         glint::color::ocio_version() + "\n" + glint::par::runtime_version();
 }
 
 // Every CLI11 error as glint prints its own: "glint: error: ...", then where to read more.
@@ -353,9 +350,9 @@ int main(int argc, char** argv) {
       finish_render_flags(cmd, f);
       // oneTBB caps workers at the core count and warns about larger requests; --threads N
       // asks for N, and the image is the same at any N, so allow it quietly.
-      const tbb::global_control workers(
-          tbb::global_control::max_allowed_parallelism,
-          size_t(std::max(f.threads, tbb::info::default_concurrency())));
+      const glint::par::global_control workers(
+          glint::par::global_control::max_allowed_parallelism,
+          size_t(std::max(f.threads, glint::par::info::default_concurrency())));
       return *render ? run_render(r) : *batch ? run_batch(b) : run_sweep(s);
     }
     if (*deps) return run_deps(d);

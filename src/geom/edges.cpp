@@ -3,8 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
+#include "glint/core/parallel.h"
 
 namespace glint::geom {
 namespace {
@@ -41,8 +40,8 @@ struct Classifier {
 void face_facing(const Mesh& mesh, const EdgeView& view, std::vector<float>& facing) {
   const size_t nt = mesh.triangle_count();
   facing.resize(nt);
-  tbb::parallel_for(
-      tbb::blocked_range<size_t>(0, nt, kEdgeChunk), [&](const tbb::blocked_range<size_t>& r) {
+  par::parallel_for(
+      par::blocked_range<size_t>(0, nt, kEdgeChunk), [&](const par::blocked_range<size_t>& r) {
         for (size_t f = r.begin(); f != r.end(); ++f) {
           const vec3 to_eye =
               view.orthographic ? view.toward_eye : view.eye - mesh.positions[mesh.indices[3 * f]];
@@ -71,7 +70,7 @@ void classify_edges(const Mesh& mesh, const Adjacency& adjacency, const EdgeQuer
   const size_t chunks = (n + kEdgeChunk - 1) / kEdgeChunk;
   std::vector<uint8_t> kinds(n);
   std::vector<size_t> start(chunks + 1, 0);
-  tbb::parallel_for(size_t(0), chunks, [&](size_t c) {
+  par::parallel_for(size_t(0), chunks, [&](size_t c) {
     const size_t e0 = c * kEdgeChunk, e1 = std::min(n, e0 + kEdgeChunk);
     size_t count = 0;
     for (size_t e = e0; e < e1; ++e) {
@@ -82,7 +81,7 @@ void classify_edges(const Mesh& mesh, const Adjacency& adjacency, const EdgeQuer
   });
   for (size_t c = 0; c < chunks; ++c) start[c + 1] += start[c];
   out.resize(start[chunks]);
-  tbb::parallel_for(size_t(0), chunks, [&](size_t c) {
+  par::parallel_for(size_t(0), chunks, [&](size_t c) {
     const size_t e0 = c * kEdgeChunk, e1 = std::min(n, e0 + kEdgeChunk);
     size_t w = start[c];
     for (size_t e = e0; e < e1; ++e)

@@ -7,10 +7,8 @@
 #include <cmath>
 #include <string>
 
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
-
 #include "glint/core/error.h"
+#include "glint/core/parallel.h"
 #include "glint/raster/raster.h"
 
 namespace glint::raster {
@@ -349,7 +347,7 @@ void line_coverage(std::span<const LineSegment> segments, const LineStyle& style
   coverage.assign(size_t(W) * size_t(H), 0.0f);
   if (W == 0 || H == 0) return;
   const Binned b = bin_segments(segments, style, W, H);
-  tbb::parallel_for(size_t(0), b.tiles(), [&](size_t tile) {
+  par::parallel_for(size_t(0), b.tiles(), [&](size_t tile) {
     if (b.start[tile] != b.start[tile + 1])
       cover_tile(b, tile, vis, coverage.data(), size_t(W), 0, 0);
   });
@@ -358,8 +356,8 @@ void line_coverage(std::span<const LineSegment> segments, const LineStyle& style
 void composite_coverage(std::span<const float> coverage, const vec3& color, FloatImage& image) {
   check_rgba(image, coverage.size(), "line coverage");
   const size_t ch = size_t(image.channels());
-  tbb::parallel_for(tbb::blocked_range<size_t>(0, coverage.size(), 4096),
-                    [&](const tbb::blocked_range<size_t>& r) {
+  par::parallel_for(par::blocked_range<size_t>(0, coverage.size(), 4096),
+                    [&](const par::blocked_range<size_t>& r) {
                       for (size_t i = r.begin(); i != r.end(); ++i)
                         if (coverage[i] > 0.0f)  // leaves the pixel's bits alone
                           blend(image.pixels.data() + i * ch, color, coverage[i]);
@@ -375,7 +373,7 @@ void draw_lines(std::span<const LineSegment> segments, const LineStyle& style,
   // Tile by tile, coverage in a tile-sized buffer and compositing straight after: no
   // frame-sized pass for the (few) tiles that lines touch.
   const Binned b = bin_segments(segments, style, W, H);
-  tbb::parallel_for(size_t(0), b.tiles(), [&](size_t tile) {
+  par::parallel_for(size_t(0), b.tiles(), [&](size_t tile) {
     if (b.start[tile] == b.start[tile + 1]) return;
     float local[kTileSize * kTileSize] = {};
     const int X0 = int(tile % size_t(b.tiles_x)) * kTileSize;

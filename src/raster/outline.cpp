@@ -3,10 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
-
 #include "glint/core/error.h"
+#include "glint/core/parallel.h"
 
 namespace glint::raster {
 namespace {
@@ -82,7 +80,7 @@ void outline_coverage(const VisibilityBuffer& vis, const OutlineInput& input,
       normals ? float(std::cos(double(params.normal_angle_deg) * 3.14159265358979323846 / 180.0))
               : -2.0f;
   const Context ctx{vis, input, params, normal_cos};
-  tbb::parallel_for(tbb::blocked_range<int>(0, H, 8), [&](const tbb::blocked_range<int>& rows) {
+  par::parallel_for(par::blocked_range<int>(0, H, 8), [&](const par::blocked_range<int>& rows) {
     for (int y = rows.begin(); y != rows.end(); ++y) {
       for (int x = 0; x < W; ++x) {
         int marked = 0;

@@ -6,14 +6,12 @@
 #include <cmath>
 #include <string>
 
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
-
 #if defined(__SSE__) || defined(_M_X64)
 #include <xmmintrin.h>
 #endif
 
 #include "glint/core/error.h"
+#include "glint/core/parallel.h"
 #include "raster/clip.h"
 #include "raster/frame_setup.h"
 
@@ -246,8 +244,8 @@ FrameSetupPtr setup(const RasterInput& in, FrameSetupPtr reuse) {
   // Vertex pass: outcodes for every vertex, window positions for those needing no clipping.
   HugeBuffer<WinVertex>& verts = s.vertices;
   verts.resize(in.clip.size());
-  tbb::parallel_for(tbb::blocked_range<size_t>(0, in.clip.size(), 8192),
-                    [&](const tbb::blocked_range<size_t>& r) {
+  par::parallel_for(par::blocked_range<size_t>(0, in.clip.size(), 8192),
+                    [&](const par::blocked_range<size_t>& r) {
                       for (size_t i = r.begin(); i != r.end(); ++i) {
                         const vec4& v = in.clip[i];
                         const uint32_t oc = full_outcode(v);
@@ -281,7 +279,7 @@ FrameSetupPtr setup(const RasterInput& in, FrameSetupPtr reuse) {
   // counts[c * tiles + t]: entries chunk c adds to tile t; later its first slot in `bins`.
   std::vector<uint32_t> counts(chunk_count * tiles, 0);
 
-  tbb::parallel_for(size_t(0), chunk_count, [&](size_t c) {
+  par::parallel_for(size_t(0), chunk_count, [&](size_t c) {
     const size_t q0 = c * chunk_size, q1 = std::min(total, q0 + chunk_size);
     ChunkWriter tris(s, s.records.data() + q0, q1 - q0, s.spill[c], counts.data() + c * tiles);
     size_t d =
@@ -334,7 +332,7 @@ FrameSetupPtr setup(const RasterInput& in, FrameSetupPtr reuse) {
   }
   s.tile_start[tiles] = uint32_t(running);
   s.bins.resize(running);
-  tbb::parallel_for(size_t(0), chunk_count, [&](size_t c) {
+  par::parallel_for(size_t(0), chunk_count, [&](size_t c) {
     uint32_t* next = counts.data() + c * tiles;
     for (const TriSetup& t : s.chunks[c]) {
       for_each_tile(t, s, [&](size_t tile) { s.bins[next[tile]++] = &t; });

@@ -1,12 +1,10 @@
 #include "render/lines_pass.h"
 
-#include <tbb/enumerable_thread_specific.h>
-#include <tbb/parallel_for.h>
-
 #include <algorithm>
 #include <vector>
 
 #include "glint/core/error.h"
+#include "glint/core/parallel.h"
 #include "glint/geom/edges.h"
 #include "glint/raster/lines.h"
 #include "glint/raster/outline.h"
@@ -92,8 +90,8 @@ void LinesPass::run(const Scene& scene, const VisibleView& frame, FloatImage& im
   draw_outlines(scene, frame, image);
   const size_t n = scene.objects.size();
   std::vector<std::vector<raster::LineSegment>> segments(n);
-  tbb::enumerable_thread_specific<std::vector<geom::ClassifiedEdge>> edges;
-  tbb::parallel_for(size_t(0), n, [&](size_t oi) {
+  par::enumerable_thread_specific<std::vector<geom::ClassifiedEdge>> edges;
+  par::parallel_for(size_t(0), n, [&](size_t oi) {
     object_segments(scene, frame, oi, edges.local(), segments[oi]);
   });
   // One draw per distinct style, over the segments of every object with it, in object order.

@@ -1,18 +1,12 @@
 #include "glint/render/render.h"
 
-#include <tbb/blocked_range.h>
-#include <tbb/blocked_range2d.h>
-#include <tbb/enumerable_thread_specific.h>
-#include <tbb/info.h>
-#include <tbb/parallel_for.h>
-#include <tbb/task_arena.h>
-
 #include <fmt/format.h>
 
 #include <atomic>
 #include <chrono>
 
 #include "glint/core/error.h"
+#include "glint/core/parallel.h"
 #include "glint/raster/raster.h"
 #include "render/lines_pass.h"
 #include "render/shading_pass.h"
@@ -26,7 +20,7 @@ namespace {
 constexpr size_t kFaceNormalGrain = 4096;
 
 int resolve_threads(int requested) {
-  return requested > 0 ? requested : tbb::info::default_concurrency();
+  return requested > 0 ? requested : par::info::default_concurrency();
 }
 
 GeometryKey geometry_key(const Scene& scene) {
@@ -78,8 +72,8 @@ template <class F>
 void for_each_tile(int width, int height, F&& tile) {
   const int tx = (width + raster::kTileSize - 1) / raster::kTileSize;
   const int ty = (height + raster::kTileSize - 1) / raster::kTileSize;
-  tbb::parallel_for(tbb::blocked_range2d<int>(0, ty, 1, 0, tx, 1),
-                    [&](const tbb::blocked_range2d<int>& r) {
+  par::parallel_for(par::blocked_range2d<int>(0, ty, 1, 0, tx, 1),
+                    [&](const par::blocked_range2d<int>& r) {
                       for (int j = r.rows().begin(); j < r.rows().end(); ++j)
                         for (int i = r.cols().begin(); i < r.cols().end(); ++i) tile(i, j);
                     });
@@ -92,7 +86,7 @@ void in_arena(const RenderOptions& options, F&& f) {
     options.arena->execute(f);
     return;
   }
-  tbb::task_arena arena(resolve_threads(options.threads));
+  par::task_arena arena(resolve_threads(options.threads));
   arena.execute(f);
 }
 
@@ -133,7 +127,7 @@ RegionCounts tile_pass(const ShadingState& state, const VisibleFrame& frame,
   const std::vector<std::vector<vec3>>* kept =
       !keep && !frame.tile_weights.empty() ? &frame.tile_weights : nullptr;
   std::atomic<size_t> shaded{0}, covered{0};
-  tbb::enumerable_thread_specific<TileScratch> scratch;
+  par::enumerable_thread_specific<TileScratch> scratch;
   for_each_tile(image.width, image.height, [&](int tx, int ty) {
     if (rasterize) raster::rasterize_tile(*rasterize, tx, ty, *target);
     const size_t tile = size_t(ty) * size_t(tiles_x) + size_t(tx);
@@ -165,8 +159,8 @@ VisibleView visible_view(const VisibleFrame& f, ViewStorage& store, bool face_no
   v.visibility = &f.visibility;
   const size_t nt = face_normals ? f.triangle_object.size() : 0;
   store.face_normals.resize(nt);
-  tbb::parallel_for(tbb::blocked_range<size_t>(0, nt, kFaceNormalGrain),
-                    [&](const tbb::blocked_range<size_t>& r) {
+  par::parallel_for(par::blocked_range<size_t>(0, nt, kFaceNormalGrain),
+                    [&](const par::blocked_range<size_t>& r) {
                       for (size_t t = r.begin(); t < r.end(); ++t)
                         store.face_normals[t] = eye_face_normal(f, uint32_t(t));
                     });

@@ -1,13 +1,11 @@
 #include "render/shading_pass.h"
 
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
-
 #include <array>
 #include <optional>
 #include <utility>
 
 #include "glint/core/error.h"
+#include "glint/core/parallel.h"
 #include "glint/raster/sample_pattern.h"
 #include "glint/raster/visibility.h"
 #include "render/interpolation.h"
@@ -162,16 +160,16 @@ void prepare_shading(const Scene& scene, const RenderOptions& options, const Vis
 
   // Face- and vertex-lit models (GL's flat and Gouraud) light once per face or vertex, and
   // GL clamps before interpolation; that happens here, in parallel over ranges.
-  tbb::parallel_for(size_t(0), scene.objects.size(), [&](size_t oi) {
+  par::parallel_for(size_t(0), scene.objects.size(), [&](size_t oi) {
     const auto& s = state.objects[oi];
     const ObjectRange& r = frame.ranges[oi];
     if (s.model->lit_at == shade::LitAt::sample) return;
     const bool vertex = s.model->lit_at == shade::LitAt::vertex;
     const size_t first = vertex ? r.first_vertex : r.first_triangle;
     const size_t count = vertex ? r.vertex_count : r.triangle_count;
-    tbb::parallel_for(
-        tbb::blocked_range<size_t>(first, first + count, kLightingGrain),
-        [&](const tbb::blocked_range<size_t>& br) {
+    par::parallel_for(
+        par::blocked_range<size_t>(first, first + count, kLightingGrain),
+        [&](const par::blocked_range<size_t>& br) {
           const size_t b0 = br.begin(), n = br.size();
           auto point = [&](bool back) {
             return [&, back](size_t i) {

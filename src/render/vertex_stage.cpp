@@ -1,13 +1,11 @@
 #include "render/vertex_stage.h"
 
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
-
 #include <algorithm>
 #include <limits>
 #include <string>
 
 #include "glint/core/error.h"
+#include "glint/core/parallel.h"
 #include "glint/render/camera.h"
 #include "render/transform.h"
 
@@ -81,7 +79,7 @@ void run_vertex_stage(const Scene& scene, VisibleFrame& frame) {
   frame.indices.resize(triangles * 3);
   frame.triangle_object.resize(triangles);
 
-  tbb::parallel_for(size_t(0), scene.objects.size(), [&](size_t oi) {
+  par::parallel_for(size_t(0), scene.objects.size(), [&](size_t oi) {
     const Object& o = scene.objects[oi];
     const geom::Mesh& mesh = *o.mesh;
     // The model-view and MVP are formed in float exactly as GL does (V·M, then P·(V·M)).
@@ -94,8 +92,8 @@ void run_vertex_stage(const Scene& scene, VisibleFrame& frame) {
     const mat3 normal_matrix = r.normal_matrix;
     const float rescale = r.rescale;
 
-    tbb::parallel_for(tbb::blocked_range<size_t>(0, mesh.vertex_count(), kVertexGrain),
-                      [&](const tbb::blocked_range<size_t>& br) {
+    par::parallel_for(par::blocked_range<size_t>(0, mesh.vertex_count(), kVertexGrain),
+                      [&](const par::blocked_range<size_t>& br) {
                         for (size_t v = br.begin(); v < br.end(); ++v) {
                           const vec4 p(mesh.positions[v], 1.0f);
                           const size_t g = r.first_vertex + v;
@@ -108,8 +106,8 @@ void run_vertex_stage(const Scene& scene, VisibleFrame& frame) {
     if (r.colored)
       std::copy(mesh.colors.begin(), mesh.colors.end(),
                 frame.vertex_color.begin() + r.first_vertex);
-    tbb::parallel_for(tbb::blocked_range<size_t>(0, mesh.triangle_count(), kVertexGrain),
-                      [&](const tbb::blocked_range<size_t>& br) {
+    par::parallel_for(par::blocked_range<size_t>(0, mesh.triangle_count(), kVertexGrain),
+                      [&](const par::blocked_range<size_t>& br) {
                         for (size_t t = br.begin(); t < br.end(); ++t) {
                           const size_t g = r.first_triangle + t;
                           for (int k = 0; k < 3; ++k)

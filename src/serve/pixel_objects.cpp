@@ -1,8 +1,6 @@
 #include "glint/serve/pixel_objects.h"
 
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
-
+#include "glint/core/parallel.h"
 #include "glint/raster/visibility.h"
 
 namespace glint::serve {
@@ -16,8 +14,8 @@ void PixelObjectsPass::run(const Scene&, const render::VisibleView& frame, Float
   out.back_facing.assign(pixels, 0);
   const size_t samples = size_t(frame.samples);
   // Rows are independent and each writes only its own pixels: any thread count gives the same.
-  tbb::parallel_for(
-      tbb::blocked_range<int>(0, frame.height), [&](const tbb::blocked_range<int>& rows) {
+  par::parallel_for(
+      par::blocked_range<int>(0, frame.height), [&](const par::blocked_range<int>& rows) {
         for (int y = rows.begin(); y < rows.end(); ++y) {
           for (int x = 0; x < frame.width; ++x) {
             const size_t p = size_t(y) * size_t(frame.width) + size_t(x);

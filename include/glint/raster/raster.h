@@ -58,11 +58,12 @@ struct FrameSetupDeleter {
 };
 using FrameSetupPtr = std::unique_ptr<FrameSetup, FrameSetupDeleter>;
 
-// Runs setup and binning. Uses oneTBB's current arena (the caller limits threads with a
-// tbb::task_arena); the result does not depend on the number of threads. Triangles and vertex
-// indices outside `indices` / `clip` are skipped. Throws glint::Error for a size outside
-// [1, kMaxFramebufferDim] or an unsupported sample count (the caller validates options first).
-// `reuse`, a previous frame's setup, lends its buffers to this one (fewer fresh pages).
+// Runs setup and binning. Uses the current arena (the caller limits threads with a
+// par::task_arena, glint/core/parallel.h); the result does not depend on the number of
+// threads. Triangles and vertex indices outside `indices` / `clip` are skipped. Throws glint::Error
+// for a size outside [1, kMaxFramebufferDim] or an unsupported sample count (the caller validates
+// options first). `reuse`, a previous frame's setup, lends its buffers to this one (fewer fresh
+// pages).
 FrameSetupPtr setup(const RasterInput& input, FrameSetupPtr reuse = nullptr);
 
 int tile_count_x(const FrameSetup& s);

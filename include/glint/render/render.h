@@ -8,13 +8,12 @@
 // rasterizing again. Does not do colour management or file output.
 #pragma once
 
-#include <tbb/task_arena.h>
-
 #include <cstddef>
 #include <memory>
 #include <vector>
 
 #include "glint/core/image.h"
+#include "glint/core/parallel.h"
 #include "glint/render/post_pass.h"
 #include "glint/scene/scene.h"
 #include "glint/shade/model.h"
@@ -27,7 +26,7 @@ struct RenderOptions {
   int debug_light = -1;       // with debug_layers: also n.l, spot and attenuation of this light
   // The arena every pass runs in, shared by concurrent renders (a batch's jobs); the caller
   // owns it and it outlives the call. nullptr: a fresh arena of `threads` threads.
-  tbb::task_arena* arena = nullptr;
+  par::task_arena* arena = nullptr;
   // Image-space passes run in order after the tile pass (edge lines, outlines); none today.
   std::vector<std::shared_ptr<const PostPass>> post_passes;
   // The shading models, one row per ShadingModel in enum order: shade::kModels, or a copy

@@ -2,13 +2,12 @@
 
 #include <gtest/gtest.h>
 
-#include <tbb/task_arena.h>
-
 #include <algorithm>
 #include <array>
 #include <set>
 #include <utility>
 
+#include "glint/core/parallel.h"
 #include "glint/geom/primitives.h"
 
 namespace glint::geom {
@@ -246,8 +245,8 @@ TEST(Edges, SameAtAnyThreadCountAndAsASerialLoop) {
   EdgeQuery q = perspective({0.3f, 0.2f, 2.5f});
   q.crease_angle_deg = 3.0f;
   std::vector<ClassifiedEdge> one, four;
-  tbb::task_arena(1).execute([&] { classify_edges(m, a, q, one); });
-  tbb::task_arena(4).execute([&] { classify_edges(m, a, q, four); });
+  par::task_arena(1).execute([&] { classify_edges(m, a, q, one); });
+  par::task_arena(4).execute([&] { classify_edges(m, a, q, four); });
   ASSERT_EQ(one.size(), four.size());
   std::vector<ClassifiedEdge> serial;
   const float c = std::cos(3.0f * 3.14159265358979f / 180.0f);

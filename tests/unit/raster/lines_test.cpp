@@ -5,14 +5,13 @@
 #include <gtest/gtest.h>
 #include <glm/gtc/matrix_transform.hpp>
 
-#include <tbb/task_arena.h>
-
 #include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <numeric>
 
 #include "glint/core/error.h"
+#include "glint/core/parallel.h"
 #include "glint/geom/adjacency.h"
 #include "glint/geom/edges.h"
 #include "glint/geom/primitives.h"
@@ -336,8 +335,8 @@ TEST(Lines, SameBitsAtOneAndFourThreads) {
   style.width = 1.7f;
   style.color = kRed;
   std::vector<float> one, four;
-  tbb::task_arena(1).execute([&] { line_coverage(segs, style, vis, one); });
-  tbb::task_arena(4).execute([&] { line_coverage(segs, style, vis, four); });
+  par::task_arena(1).execute([&] { line_coverage(segs, style, vis, one); });
+  par::task_arena(4).execute([&] { line_coverage(segs, style, vis, four); });
   ASSERT_EQ(one.size(), four.size());
   EXPECT_EQ(std::memcmp(one.data(), four.data(), one.size() * sizeof(float)), 0);
   EXPECT_GT(sum(one), 1000.0);  // lines were drawn, not an empty answer

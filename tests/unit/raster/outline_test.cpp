@@ -4,13 +4,12 @@
 
 #include <gtest/gtest.h>
 
-#include <tbb/task_arena.h>
-
 #include <cstring>
 #include <set>
 #include <utility>
 
 #include "glint/core/error.h"
+#include "glint/core/parallel.h"
 #include "unit/raster/raster_test_util.h"
 
 namespace glint::raster {
@@ -167,8 +166,8 @@ TEST(Outline, FractionOfSamplesAndThreadIdentity) {
   const uint32_t objects[] = {0, 1};
   const uint8_t enabled[] = {1, 1};
   std::vector<float> one, four;
-  tbb::task_arena(1).execute([&] { outline_coverage(vis, {objects, {}, enabled}, {}, one); });
-  tbb::task_arena(4).execute([&] { outline_coverage(vis, {objects, {}, enabled}, {}, four); });
+  par::task_arena(1).execute([&] { outline_coverage(vis, {objects, {}, enabled}, {}, one); });
+  par::task_arena(4).execute([&] { outline_coverage(vis, {objects, {}, enabled}, {}, four); });
   EXPECT_EQ(std::memcmp(one.data(), four.data(), one.size() * sizeof(float)), 0);
   bool fractional = false;
   for (float c : one) {

@@ -4,8 +4,7 @@
 #include <cstdint>
 #include <vector>
 
-#include <tbb/parallel_for.h>
-
+#include "glint/core/parallel.h"
 #include "glint/raster/raster.h"
 
 namespace glint::raster::test {
@@ -56,7 +55,7 @@ inline VisibilityBuffer render(const RasterInput& in) {
   FrameSetupPtr s = setup(in);
   VisibilityBuffer v = make_visibility(in.width, in.height, in.samples);
   const int tx = tile_count_x(*s), ty = tile_count_y(*s);
-  tbb::parallel_for(0, tx * ty, [&](int t) { rasterize_tile(*s, t % tx, t / tx, v); });
+  par::parallel_for(0, tx * ty, [&](int t) { rasterize_tile(*s, t % tx, t / tx, v); });
   return v;
 }
 

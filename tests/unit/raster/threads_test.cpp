@@ -3,8 +3,8 @@
 #include <random>
 
 #include <gtest/gtest.h>
-#include <tbb/task_arena.h>
 
+#include "glint/core/parallel.h"
 #include "unit/raster/raster_test_util.h"
 
 namespace glint::raster {
@@ -46,7 +46,7 @@ TEST(Threads, IdenticalAtOneTwoAndEightThreads) {
     VisibilityBuffer ref;
     size_t ref_count = 0;
     for (int threads : {1, 2, 8}) {
-      tbb::task_arena arena(threads);
+      par::task_arena arena(threads);
       VisibilityBuffer v;
       size_t count = 0;
       arena.execute([&] {

@@ -3,11 +3,10 @@
 // the caller's arena is used.
 #include <gtest/gtest.h>
 
-#include <tbb/task_arena.h>
-
 #include <cstring>
 
 #include "glint/core/diagnostic.h"
+#include "glint/core/parallel.h"
 #include "glint/core/source_manager.h"
 #include "glint/raster/visibility.h"
 #include "glint/render/render.h"
@@ -195,12 +194,12 @@ TEST(Arena, TheCallersArenaRunsTheFrame) {
   const Scene s = scene_from(kScene);
   const FloatImage ref = render(s, {}).image;
   for (int threads : {1, 3}) {
-    tbb::task_arena arena(threads);
+    par::task_arena arena(threads);
     // A post pass that records the arena it runs in.
     struct Probe : PostPass {
       std::string_view name() const override { return "probe"; }
       void run(const Scene&, const VisibleView&, FloatImage&) const override {
-        concurrency = tbb::this_task_arena::max_concurrency();
+        concurrency = par::this_task_arena::max_concurrency();
       }
       mutable int concurrency = 0;
     };
