@@ -1,32 +1,23 @@
 #!/usr/bin/env bash
 # Builds the raster, render and batch tests with ThreadSanitizer (clang 14, build-tsan/,
-# RelWithDebInfo, no benchmarks) and runs them with tests/tsan.supp.
-#   scripts/tsan.sh [GTEST_FILTER]
-# Debian's oneTBB is not instrumented: TBB's task hand-offs (spawn, steal, join inside
-# libtbb.so) are invisible to TSan, so every TBB-parallel path gives reports on glint's own
-# data (a lambda's captures on the caller's stack read by a worker, tiles' buffers written
-# by one task and read after the join) that no suppression can separate from real races:
-# every such report has a TBB frame in its stack, as a real race in a tile task would.
-# tests/tsan.supp suppresses only reports whose racing access is in TBB's own header code,
-# and OpenImageIO's uninstrumented util library. On this tree 197+ reports remain in
-# test_raster and 115 in test_batch, each with a TBB frame in an access stack. The script
-# fails on any report left, so it is not part of scripts/test.sh: that needs TBB replaced by
-# an instrumented build, or a std::thread stand-in for the TBB calls glint makes.
+# RelWithDebInfo, no benchmarks) and runs their ctest entries with tests/tsan.supp; fails on
+# any report (TSan's exit code 66 fails the test).
+#   scripts/tsan.sh [CTEST_REGEX]   (default: every raster., render. and batch. test, and
+#                                    tsan.StandInRaceIsReported: a race TSan must see)
+# GLINT_TSAN builds glint/core/parallel.h's std::thread stand-in for the oneTBB calls glint
+# makes, and does not link TBB: Debian's libtbb is not instrumented, so TSan cannot see the
+# order its scheduler gives a task's writes and the join that waits for them, and reported
+# 100+ false races a test binary that no suppression could tell from a real race in a tile
+# task. The stand-in runs the same parallel bodies on std::threads TSan sees start and join,
+# so what it reports is about glint's own code. tests/tsan.supp names only uninstrumented
+# third-party libraries.
 set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 out=$root/build-tsan
-filter=${1:-*}
+regex=${1:-'^(raster|render|batch|tsan)\.'}
+jobs=$(nproc)
 cmake -S "$root" -B "$out" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_CXX_COMPILER=clang++-14 -DGLINT_TSAN=ON -DGLINT_BUILD_BENCH=OFF >/dev/null
-cmake --build "$out" --target test_raster test_render test_batch
-status=0
-for t in raster render batch; do
-  echo "tsan: test_$t"
-  if ! TSAN_OPTIONS="halt_on_error=0 exitcode=66 suppressions=$root/tests/tsan.supp" \
-      "$out/tests/test_$t" --gtest_filter="$filter" >"$out/test_$t.log" 2>&1; then
-    echo "tsan: test_$t FAILED ($(grep -c 'WARNING: ThreadSanitizer' "$out/test_$t.log") reports)," \
-      "see $out/test_$t.log" >&2
-    status=1
-  fi
-done
-exit $status
+cmake --build "$out" -j"$jobs" --target test_raster test_render test_batch tsan_race_canary
+TSAN_OPTIONS="halt_on_error=0 exitcode=66 suppressions=$root/tests/tsan.supp" \
+  ctest --test-dir "$out" --output-on-failure -j"$jobs" -R "$regex"

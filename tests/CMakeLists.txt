@@ -68,3 +68,13 @@ add_test(NAME browser.ServeInChromium
                  ${PROJECT_BINARY_DIR}/browser_test/serve.png)
 set_tests_properties(browser.ServeInChromium PROPERTIES LABELS browser SKIP_RETURN_CODE 77
                      TIMEOUT 600)
+
+# With GLINT_TSAN (scripts/tsan.sh): a deliberate race through glint/core/parallel.h's
+# std::thread stand-in, which passes only when ThreadSanitizer reports it.
+if(GLINT_TSAN)
+  add_executable(tsan_race_canary tsan/race_canary.cpp)
+  target_link_libraries(tsan_race_canary PRIVATE glint_core ${glint_parallel})
+  add_test(NAME tsan.StandInRaceIsReported COMMAND tsan_race_canary)
+  set_tests_properties(tsan.StandInRaceIsReported PROPERTIES LABELS tsan
+                       PASS_REGULAR_EXPRESSION "SUMMARY: ThreadSanitizer: data race [^ ]*race_canary\\.cpp")
+endif()
