@@ -1,12 +1,5 @@
 #include "glint/render/render.h"
 
-#include <tbb/blocked_range.h>
-#include <tbb/blocked_range2d.h>
-#include <tbb/enumerable_thread_specific.h>
-#include <tbb/info.h>
-#include <tbb/parallel_for.h>
-#include <tbb/task_arena.h>
-
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -14,6 +7,7 @@
 #include <chrono>
 
 #include "glint/core/error.h"
+#include "glint/core/parallel.h"
 #include "glint/raster/raster.h"
 #include "render/lines_pass.h"
 #include "render/shading_pass.h"
@@ -27,7 +21,7 @@ namespace {
 constexpr size_t kFaceNormalGrain = 4096;
 
 int resolve_threads(int requested) {
-  return requested > 0 ? requested : tbb::info::default_concurrency();
+  return requested > 0 ? requested : par::info::default_concurrency();
 }
 
 GeometryKey geometry_key(const Scene& scene) {
@@ -79,8 +73,8 @@ template <class F>
 void for_each_tile(int width, int height, F&& tile) {
   const int tx = (width + raster::kTileSize - 1) / raster::kTileSize;
   const int ty = (height + raster::kTileSize - 1) / raster::kTileSize;
-  tbb::parallel_for(tbb::blocked_range2d<int>(0, ty, 1, 0, tx, 1),
-                    [&](const tbb::blocked_range2d<int>& r) {
+  par::parallel_for(par::blocked_range2d<int>(0, ty, 1, 0, tx, 1),
+                    [&](const par::blocked_range2d<int>& r) {
                       for (int j = r.rows().begin(); j < r.rows().end(); ++j)
                         for (int i = r.cols().begin(); i < r.cols().end(); ++i) tile(i, j);
                     });
@@ -93,7 +87,7 @@ void in_arena(const RenderOptions& options, F&& f) {
     options.arena->execute(f);
     return;
   }
-  tbb::task_arena arena(resolve_threads(options.threads));
+  par::task_arena arena(resolve_threads(options.threads));
   arena.execute(f);
 }
 
@@ -126,7 +120,7 @@ void setup_pass(const Scene& scene, VisibleFrame& frame) {
 // tiles: one task per tile; with `rasterize`, rasterize its bin into `target` (the frame's
 // own visibility buffer) first, then shade it while it is still in cache.
 // `keep`: the frame's tile_weights to fill (one entry per tile already); `kept`: to read.
-using TileScratches = tbb::enumerable_thread_specific<TileScratch>;
+using TileScratches = par::enumerable_thread_specific<TileScratch>;
 
 RegionCounts tile_pass(const ShadingState& state, const VisibleFrame& frame,
                        const raster::FrameSetup* rasterize, raster::VisibilityBuffer* target,
@@ -200,8 +194,8 @@ VisibleView visible_view(const VisibleFrame& f, ViewStorage& store, bool face_no
   v.visibility = &f.visibility;
   const size_t nt = face_normals ? f.triangle_object.size() : 0;
   store.face_normals.resize(nt);
-  tbb::parallel_for(tbb::blocked_range<size_t>(0, nt, kFaceNormalGrain),
-                    [&](const tbb::blocked_range<size_t>& r) {
+  par::parallel_for(par::blocked_range<size_t>(0, nt, kFaceNormalGrain),
+                    [&](const par::blocked_range<size_t>& r) {
                       for (size_t t = r.begin(); t < r.end(); ++t)
                         store.face_normals[t] = eye_face_normal(f, uint32_t(t));
                     });

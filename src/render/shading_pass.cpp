@@ -1,13 +1,11 @@
 #include "render/shading_pass.h"
 
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
-
 #include <array>
 #include <optional>
 #include <utility>
 
 #include "glint/core/error.h"
+#include "glint/core/parallel.h"
 #include "glint/raster/sample_pattern.h"
 #include "glint/raster/visibility.h"
 #include "render/interpolation.h"
@@ -165,7 +163,7 @@ void prepare_shading(const Scene& scene, const RenderOptions& options, const Vis
   // A frame that lists what its visibility sees (a sweep's base frame) has only those lit:
   // each point's colour depends on that point alone, so the seen ones come out the same.
   const bool seen_only = !frame.seen_vertex_begin.empty();
-  tbb::parallel_for(size_t(0), scene.objects.size(), [&](size_t oi) {
+  par::parallel_for(size_t(0), scene.objects.size(), [&](size_t oi) {
     const auto& s = state.objects[oi];
     const ObjectRange& r = frame.ranges[oi];
     if (s.model->lit_at == shade::LitAt::sample) return;
@@ -180,9 +178,9 @@ void prepare_shading(const Scene& scene, const RenderOptions& options, const Vis
                          : vertex  ? r.vertex_count
                                    : r.triangle_count;
     const auto at = [&](size_t j) { return seen ? size_t(seen[j]) : j; };
-    tbb::parallel_for(
-        tbb::blocked_range<size_t>(first, first + count, kLightingGrain),
-        [&](const tbb::blocked_range<size_t>& br) {
+    par::parallel_for(
+        par::blocked_range<size_t>(first, first + count, kLightingGrain),
+        [&](const par::blocked_range<size_t>& br) {
           const size_t b0 = br.begin(), n = br.size();
           auto point = [&](bool back) {
             return [&, back](size_t i) {
