@@ -98,9 +98,7 @@ TEST_P(ExampleGolden, MatchesReference) {
 }
 
 INSTANTIATE_TEST_SUITE_P(All, ExampleGolden, testing::ValuesIn(example_names()),
-                         [](const testing::TestParamInfo<std::string>& info) {
-                           return info.param;
-                         });
+                         [](const testing::TestParamInfo<std::string>& p) { return p.param; });
 
 // examples/sweeps.sh renders the sweep examples with `glint sweep` (every frame and a labelled
 // contact sheet of each, with --werror): it writes exactly the files of

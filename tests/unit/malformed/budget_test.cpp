@@ -180,7 +180,9 @@ TEST(Budget, PredictedTrianglesMatchTheMeshes) {
     o.max_frame_triangles = c.triangles;
     auto ok = load_text("t.glint", "glint 1\nobject a { " + c.geometry + " }\n", o);
     EXPECT_TRUE(ok->scene) << c.geometry << ": " << ok->first_error();
-    if (ok->scene) EXPECT_EQ(ok->scene->objects.at(0).mesh->triangle_count(), c.triangles);
+    if (ok->scene) {
+      EXPECT_EQ(ok->scene->objects.at(0).mesh->triangle_count(), c.triangles);
+    }
     o.max_frame_triangles = c.triangles - 1;
     auto over = load_text("t.glint", "glint 1\nobject a { " + c.geometry + " }\n", o);
     EXPECT_FALSE(over->scene) << c.geometry;
@@ -266,7 +268,9 @@ TEST(Confinement, OutputPathsStayInTheSceneFolder) {
     allow.allow_outside = true;
     auto allowed = load_file(scene, allow);
     EXPECT_TRUE(allowed->scene) << c.file << ": " << allowed->first_error();
-    if (allowed->scene) EXPECT_EQ(allowed->scene->output.path, c.file);
+    if (allowed->scene) {
+      EXPECT_EQ(allowed->scene->output.path, c.file);
+    }
   }
 }
 
