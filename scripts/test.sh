@@ -34,7 +34,11 @@ run_ctest build
 echo "== ASan + UBSan build and tests"
 cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DGLINT_SANITIZE=ON >/dev/null
 cmake --build build-asan -j"$jobs"
-export ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1
+# intercept_tls_get_addr=0: g++ 12's LeakSanitizer misreads the dynamic TLS blocks of a
+# dlopen'ed library under Debian 12's glibc (the OIIO module: "DTLS 8 at 0x34a9-0x2c000045ab",
+# then "Tracer caught signal 11" and exit 1 after a clean run). Leaks are still detected;
+# pointers held only in a dlopen'ed library's thread_local storage are not scanned.
+export ASAN_OPTIONS=detect_leaks=1:intercept_tls_get_addr=0 UBSAN_OPTIONS=print_stacktrace=1
 run_ctest build-asan -LE 'slow|conformance|farm|browser'
 unset ASAN_OPTIONS UBSAN_OPTIONS
 
