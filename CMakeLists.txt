@@ -31,6 +31,8 @@ find_package(OpenSSL REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 # glint serve: Debian's cpp-httplib is a compiled library (libcpp-httplib-dev).
 pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
+# PNG files: libpng (libpng-dev), the library OIIO's own PNG writer uses.
+find_package(PNG REQUIRED)
 
 add_library(glint_warnings INTERFACE)
 target_compile_options(glint_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow
@@ -88,15 +90,18 @@ glint_module(raster DEPS glint_core ${glint_parallel})
 glint_module(shade DEPS glint_scene)
 glint_module(render DEPS glint_raster glint_shade glint_scene ${glint_parallel})
 glint_module(color DEPS glint_core PkgConfig::OCIO)
-glint_module(io DEPS glint_core TinyGLTF::TinyGLTF ${CMAKE_DL_LIBS})
+# PNG, glint's commonest output, is encoded with libpng in io/ itself (src/io/png_file.h):
+# writing one never loads the OpenImageIO module below.
+glint_module(io DEPS glint_core TinyGLTF::TinyGLTF PNG::PNG ${CMAKE_DL_LIBS})
 # glTF reading is split by concept under src/io/gltf/ (document, container, reader, nodes, ...);
 # only src/io/gltf/tinygltf_document.cpp includes tinygltf.
 file(GLOB gltf_srcs CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/io/gltf/*.cpp)
 target_sources(glint_io PRIVATE ${gltf_srcs})
 # OpenImageIO (~260 shared libraries on Debian, 0.3-0.5 s to load) lives in a module that io/
-# loads with dlopen when an image is first written or read (src/io/oiio_module.h), so that
-# `glint check`, `--version` and batch planning do not pay for it. Built next to the glint
-# executable; installed in lib/glint/; $GLINT_OIIO_MODULE overrides where it is looked for.
+# loads with dlopen when an EXR, TIFF or JPEG is first written or an image read
+# (src/io/oiio_module.h), so that `glint check`, `--version`, batch planning and PNG output do
+# not pay for it. Built next to the glint executable; installed in lib/glint/;
+# $GLINT_OIIO_MODULE overrides where it is looked for.
 include(GNUInstallDirs)
 set(GLINT_OIIO_MODULE_DIR "${CMAKE_INSTALL_LIBDIR}/glint")
 file(RELATIVE_PATH glint_oiio_reldir "${CMAKE_INSTALL_FULL_BINDIR}"

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Start-up of glint against its image and colour libraries, whole process, in one run:
 # `glint --version` and `glint check` (which must not load the OpenImageIO module), `glint render`
-# of a tiny scene (which does), `oiiotool --version` (OpenImageIO's own start-up, the floor of
+# of a tiny scene to PNG (libpng in glint: no module either) and to EXR (which loads it),
+# `oiiotool --version` (OpenImageIO's own start-up, the floor of
 # anything that links it) and `ociocheck --help` (an OpenColorIO-only tool). Median and minimum
 # of RUNS runs each in milliseconds, wall clock and CPU time (hyperfine is not installed), with
 # `/bin/true` as the floor of starting any process on this machine.
@@ -62,6 +63,7 @@ row "glint --version" "$glint" --version
 row "glint check tiny.glint (32x24)" "$glint" check "$tmp/tiny.glint"
 row "glint check examples/lights.glint" "$glint" check examples/lights.glint
 row "glint render tiny.glint -o tiny.png" "$glint" render "$tmp/tiny.glint" -o "$tmp/tiny.png"
+row "glint render tiny.glint -o tiny.exr" "$glint" render "$tmp/tiny.glint" -o "$tmp/tiny.exr"
 if [[ -n $old ]]; then
   row "old glint --version (OIIO linked)" "$old" --version
   row "old glint check tiny.glint" "$old" check "$tmp/tiny.glint"

@@ -1,6 +1,7 @@
-// Reads through the OpenImageIO module (io/oiio_module.h, loaded on the first read): its reason
-// strings become glint::Error (for tests and tools) or located diagnostics (for images a scene
-// names) here, and nowhere else.
+// Reads through the OpenImageIO module (io/oiio_module.h, loaded on the first read), except the
+// headers of PNG files like glint's own (io/png_file.h, for the batch's up-to-date check): the
+// module's reason strings become glint::Error (for tests and tools) or located diagnostics (for
+// images a scene names) here, and nowhere else.
 #include "glint/io/image_reader.h"
 
 #include <fmt/format.h>
@@ -18,6 +19,7 @@
 #include "glint/core/error.h"
 #include "io/metadata.h"
 #include "io/oiio_module.h"
+#include "io/png_file.h"
 
 namespace glint::io {
 
@@ -50,7 +52,14 @@ const OiioModule* readable(const std::string& path, std::string& why) {
 
 // The header of `path`; false with the reason in `why`.
 bool read_info_of(const std::string& path, ImageFileInfo& info, std::string& why) {
-  const OiioModule* oiio = readable(path, why);
+  if (why = open_error(path); !why.empty()) return false;
+  // The PNG files glint writes are read here without the module (io/png_file.h).
+  if (std::optional<ImageFileInfo> png = read_png_info(path)) {
+    info = std::move(*png);
+    unpack_attributes(info.metadata);
+    return true;
+  }
+  const OiioModule* oiio = oiio_module(why);
   if (oiio == nullptr || !oiio->read_info(path, info, why)) return false;
   unpack_attributes(info.metadata);
   return true;

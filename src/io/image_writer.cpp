@@ -1,9 +1,9 @@
-// Writes images: validates and packs the pixels, hands them to the OpenImageIO module
-// (io/oiio_module.h, loaded on the first write) to encode in memory, then writes the bytes
-// itself into a temporary file and renames it: no OIIO writer ever touches the file, so a
-// full disk is a write() error here and never libjpeg's exit(1). The module's
-// reason strings become diagnostics here (the throwing write_image gives glint::Error for tools
-// and tests).
+// Writes images: validates and packs the pixels, has them encoded in memory (PNG by libpng here,
+// io/png_file.h; EXR, TIFF and JPEG by the OpenImageIO module, io/oiio_module.h, loaded on
+// the first such write), then writes the bytes itself into a temporary file and renames it: no
+// encoder ever touches the file, so a full disk is a write() error here and never libjpeg's
+// exit(1). The encoders' reason strings become diagnostics here (the throwing write_image gives
+// glint::Error for tools and tests).
 #include "glint/io/image_writer.h"
 
 #include <fcntl.h>
@@ -28,6 +28,7 @@
 #include "glint/core/version.h"
 #include "io/metadata.h"
 #include "io/oiio_module.h"
+#include "io/png_file.h"
 
 namespace glint::io {
 
@@ -454,11 +455,15 @@ std::string write_file(const std::string& path, const FloatImage& img,
   }
   block.attributes = attributes_for(format, std::move(block.attributes));
 
-  std::string why;
-  const OiioModule* oiio = oiio_module(why);
-  if (oiio == nullptr) return why;
   std::vector<unsigned char> bytes;
-  if (std::string reason = oiio->encode(path, block, bytes); !reason.empty()) return reason;
+  if (format == Format::png) {
+    if (std::string reason = encode_png(block, bytes); !reason.empty()) return reason;
+  } else {
+    std::string why;
+    const OiioModule* oiio = oiio_module(why);
+    if (oiio == nullptr) return why;
+    if (std::string reason = oiio->encode(path, block, bytes); !reason.empty()) return reason;
+  }
   return write_bytes(path, bytes.data(), bytes.size());
 }
 

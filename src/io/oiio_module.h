@@ -14,23 +14,9 @@
 
 #include "glint/core/image.h"
 #include "glint/io/image_reader.h"
+#include "io/pixel_block.h"
 
 namespace glint::io {
-
-// Pixels ready for a file: io/ has validated the image and chosen and packed the channels.
-struct PixelBlock {
-  int width = 0;
-  int height = 0;
-  std::vector<std::string> channel_names;
-  int alpha_channel = -1;                    // index into channel_names, or -1
-  PixelType file_type = PixelType::float32;  // stored in the file
-  PixelType data_type = PixelType::float32;  // of `data`: float32, uint8 or uint16
-  const void* data = nullptr;                // width * height * channels, interleaved
-  const char* compression = nullptr;         // OIIO's "compression" attribute, or null
-  int png_level = -1;   // PNG: zlib level 0-9 (OIIO's png:compressionLevel); -1: OIIO's default
-  int png_filter = -1;  // PNG: libpng filter mask (OIIO's png:filter); -1: libpng's adaptive
-  std::vector<std::pair<std::string, std::string>> attributes;  // string attributes, in order
-};
 
 // Where text would be drawn, relative to the left end of its baseline (y down), in pixels.
 struct TextExtent {

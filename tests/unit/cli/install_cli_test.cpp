@@ -49,18 +49,18 @@ TEST(InstallCli, CmakeInstallPutsEveryFileInPlaceAndTheBinaryRenders) {
   EXPECT_EQ(test::slurp(prefix / "share" / "man" / "man1" / "glint.1"),
             test::slurp(fs::path(GLINT_SOURCE_DIR) / "docs" / "glint.1"));
 
-  // The installed binary renders, loading the installed module (bin/../lib/glint), as the
-  // dynamic loader's own log shows.
+  // The installed binary renders an EXR (PNG needs no module), loading the installed module
+  // (bin/../lib/glint), as the dynamic loader's own log shows.
   test::write_text(d / "s.glint",
                    "glint 1\nimage { size 8 6  background [0.2 0.4 0.6] }\n"
                    "camera { position [0 0 3] }\nobject o { icosphere 1 }\n");
   const test::GlintRun r = test::run_program((prefix / "bin" / "glint").string(),
-                                             "render s.glint -o x.png", d, {}, "LD_DEBUG=files");
+                                             "render s.glint -o x.exr", d, {}, "LD_DEBUG=files");
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.err.find("file=" + module.string() + " [0];  dynamically loaded"), std::string::npos)
       << r.err.substr(0, 2000);
-  EXPECT_EQ(r.out, "wrote x.png\n");
-  EXPECT_EQ(io::read_image_info((d / "x.png").string()).width, 8);
+  EXPECT_EQ(r.out, "wrote x.exr\n");
+  EXPECT_EQ(io::read_image_info((d / "x.exr").string()).width, 8);
 }
 
 TEST(InstallCli, TheManPageDescribesEveryFlag) {

@@ -1,6 +1,7 @@
-// The OpenImageIO module (src/io/oiio_module.h) is loaded only when an image file is written or
-// read: `glint check` and `glint --version` run without it, `glint render` fails without it
-// with the located load error, and this test binary finds it from the build tree.
+// The OpenImageIO module (src/io/oiio_module.h) is loaded only when an EXR, TIFF or JPEG file is
+// written or an image file read: `glint check`, `glint --version` and PNG output run without
+// it, `glint render` to EXR fails without it with the located load error, and this test binary
+// finds it from the build tree.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -12,7 +13,9 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
+#include "glint/io/image_reader.h"
 #include "glint/io/image_writer.h"
 #include "io/oiio_module.h"
 
@@ -75,20 +78,55 @@ TEST(OiioModule, CheckRunsWithoutTheModule) {
   EXPECT_EQ(r.err, "");
 }
 
-TEST(OiioModule, RenderWithoutTheModuleFailsNamingItsPath) {
+constexpr const char* kTinyScene =
+    "glint 1\nimage { size 8 6 }\ncamera { position [0 0 3] }\n"
+    "light l point { position [0 0 5] }\nobject o { icosphere 1 }\n";
+
+TEST(OiioModule, RenderToExrWithoutTheModuleFailsNamingItsPath) {
   const fs::path dir = scratch();
-  std::ofstream(dir / "tiny.glint") << "glint 1\nimage { size 8 6 }\ncamera { position [0 0 3] }\n"
-                                       "light l point { position [0 0 5] }\n"
-                                       "object o { icosphere 1 }\n";
-  const fs::path png = dir / "tiny.png";
-  fs::remove(png);
+  std::ofstream(dir / "tiny.glint") << kTinyScene;
+  const fs::path exr = dir / "tiny.exr";
+  fs::remove(exr);
   const Outcome r = glint_without_module("render '" + (dir / "tiny.glint").string() + "' -o '" +
-                                         png.string() + "'");
+                                         exr.string() + "'");
   EXPECT_EQ(r.code, 1);
-  EXPECT_EQ(r.err, "glint: error: cannot write \"" + png.string() +
+  EXPECT_EQ(r.err, "glint: error: cannot write \"" + exr.string() +
                        "\": cannot load the image module ($GLINT_OIIO_MODULE): " + kMissing +
                        ": cannot open shared object file: No such file or directory\n");
-  EXPECT_FALSE(fs::exists(png));
+  EXPECT_FALSE(fs::exists(exr));
+}
+
+// PNG is encoded, and glint's PNG headers read, by libpng in glint itself (src/io/png_file.h):
+// a PNG render, a PNG sweep and a PNG batch, rendered or up to date, never load the module.
+TEST(OiioModule, PngRendersSweepsAndBatchesRunWithoutTheModule) {
+  const fs::path dir = scratch();
+  std::ofstream(dir / "tiny.glint")
+      << "glint 1\nparam s = 8\nimage { size 8 6 }\ncamera { position [0 0 3] }\n"
+         "light l point { position [0 0 5] }\n"
+         "object o { icosphere 1  material { shininess $s } }\n";
+  const std::vector<std::string> outputs = {"tiny.png", "s_0.png", "s_1.png", "b/tiny.png"};
+  for (const std::string& name : outputs) fs::remove(dir / name);
+  auto arg = [&](const std::string& name) {
+    return std::string(" '").append((dir / name).string()).append("'");
+  };
+  Outcome r = glint_without_module("render" + arg("tiny.glint") + " -o" + arg("tiny.png"));
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(r.err, "");
+  r = glint_without_module("sweep" + arg("tiny.glint") + " --param s=1,2 -q -o" + arg("s_{#}.png"));
+  EXPECT_EQ(r.code, 0) << r.err;
+  r = glint_without_module("batch" + arg("tiny.glint") + " -q -o" + arg("b"));
+  EXPECT_EQ(r.code, 0) << r.err;
+  // Again: the up-to-date check reads the PNG's metadata without the module too.
+  r = glint_without_module("batch" + arg("tiny.glint") + " -o" + arg("b"));
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("batch: 0 rendered, 1 up to date, 0 failed"), std::string::npos) << r.out;
+  for (const std::string& name : outputs) {
+    SCOPED_TRACE(name);
+    ASSERT_TRUE(fs::exists(dir / name));
+    const io::ImageFileInfo info = io::read_image_info((dir / name).string());  // loads it here
+    EXPECT_EQ(info.width, 8);
+    EXPECT_EQ(info.height, 6);
+  }
 }
 
 // In this process the module comes from the build tree (GLINT_OIIO_MODULE unset by ctest).
