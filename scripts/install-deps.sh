@@ -8,7 +8,7 @@ packages=(
   libglm-dev libtinygltf-dev libopenimageio-dev openimageio-tools
   libopencolorio-dev opencolorio-tools libtbb-dev libcli11-dev libfmt-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  # PNG output with libpng directly (src/io/png_encoder.h): no OIIO load for a PNG
+  # PNG output with libpng directly (src/io/png_file.h): no OIIO load for a PNG
   libpng-dev
   # batch: SHA-256 of a job's inputs for the up-to-date check (OpenSSL), the JSON report
   libssl-dev nlohmann-json3-dev

@@ -146,9 +146,10 @@ class SweepRunner {
       m_paths = sweep_output_paths(pattern, FileLoc{pattern_file, 1, 1, 1}, m_job.scene_path,
                                    m_result.params, m_result.frames, diags());
     } else {
-      const SweepText& file = *m_block->file;
+      const SweepText& written = *m_block->file;
       m_paths = sweep_output_paths(
-          file.text, [&file](size_t offset, size_t length) { return file.at(offset, length); },
+          written.text,
+          [&written](size_t offset, size_t length) { return written.at(offset, length); },
           m_job.scene_path, m_result.params, m_result.frames, diags());
       for (std::string& p : m_paths) p = block_path(p);
     }

@@ -19,6 +19,7 @@
 #include "glint/core/version.h"
 #include "glint/io/image_writer.h"
 #include "glint/io/oiio_version.h"
+#include "glint/io/png_version.h"
 
 namespace {
 
@@ -124,7 +125,8 @@ void finish_render_flags(CLI::App* cmd, RenderFlags& f) {
 std::string version_text() {
   return std::string("glint ") + glint::kVersion + " (commit " + GLINT_GIT_COMMIT +
          ")\nscene format: glint " + std::to_string(glint::kFormatVersion) + "\nOpenImageIO " +
-         glint::io::oiio_build_version() + " (image module, loaded on first use)\nOpenColorIO " +
+         glint::io::oiio_build_version() + " (image module, loaded on first use)\nlibpng " +
+         glint::io::png_runtime_version() + " (PNG files)\nOpenColorIO " +
          glint::color::ocio_version() + "\n" + glint::par::runtime_version();
 }
 

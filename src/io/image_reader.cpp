@@ -53,7 +53,7 @@ const OiioModule* readable(const std::string& path, std::string& why) {
 // The header of `path`; false with the reason in `why`.
 bool read_info_of(const std::string& path, ImageFileInfo& info, std::string& why) {
   if (why = open_error(path); !why.empty()) return false;
-  // The PNG files glint writes are read here without the module (io/png_file.h).
+  // Plain RGB/RGBA PNG headers (glint's own outputs) without the module (io/png_file.h).
   if (std::optional<ImageFileInfo> png = read_png_info(path)) {
     info = std::move(*png);
     unpack_attributes(info.metadata);

@@ -1,10 +1,11 @@
 // The seam between io/ and its OpenImageIO module. Debian's OpenImageIO pulls in ~260 shared
 // libraries (0.3-0.5 s of start-up), so everything that calls OIIO is built as a separate
 // shared object, libglint_oiio.so (src/io/oiio/), that io/ loads with dlopen the first time an
-// image file is written or read: `glint check`, `glint --version` and planning a batch never
-// load it. The module exports one C symbol returning a table of functions; the table's ABI
-// number and size are checked before it is used. Both sides are built by the same build with
-// the same compiler, so the functions pass C++ types. Private to io/ (no OIIO header here).
+// EXR, TIFF or JPEG file is written or an image file read: `glint check`, `glint --version`,
+// planning a batch, PNG output and reading glint's PNG headers (io/png_file.h) never load it. The
+// module exports one C symbol returning a table of functions; the table's ABI number and size are
+// checked before it is used. Both sides are built by the same build with the same compiler, so the
+// functions pass C++ types. Private to io/ (no OIIO header here).
 #pragma once
 
 #include <cstdint>

@@ -20,7 +20,7 @@ struct PixelBlock {
   PixelType file_type = PixelType::float32;  // stored in the file
   PixelType data_type = PixelType::float32;  // of `data`: float32, uint8 or uint16
   const void* data = nullptr;                // width * height * channels, interleaved
-  const char* compression = nullptr;         // OIIO's "compression" attribute, or null
+  const char* compression = nullptr;         // EXR: OIIO's "compression" attribute, or null
   int png_level = -1;                        // PNG: zlib level 0-9; -1: libpng's default
   int png_filter = -1;  // PNG: libpng filter mask (PNG_FILTER_UP, ...); -1: libpng's adaptive
   std::vector<std::pair<std::string, std::string>> attributes;  // string attributes, in order

@@ -1,11 +1,11 @@
 // PNG files with libpng directly, not through the OpenImageIO module: a PNG is glint's commonest
 // output (every sweep frame, batch and preview image), and OIIO's ~260 libraries cost 0.3-0.5 s
-// to load, more than rendering and encoding a small scene. The encoder stores what OIIO's PNG
-// writer would for the same block (the same libpng settings, hence the same compressed pixels;
-// the string attributes as tEXt chunks in order; the sRGB or gAMA chunks for the colour-space
-// names OIIO marks that way), so OIIO reads it back identically. The header reader serves the
-// batch's up-to-date check (the metadata of outputs glint wrote) without the module. Private to
-// io/.
+// to load, more than rendering and encoding a small scene. The encoder stores what OIIO 2.4's
+// PNG writer would for the same block (the same libpng settings, hence the same compressed
+// pixels; the string attributes as tEXt chunks in order; the sRGB or gAMA chunks for the
+// colour-space names OIIO marks that way) except OIIO's oFFs chunk of offset (0, 0), the
+// default, so OIIO reads it back identically. The header reader serves the batch's up-to-date
+// check (the metadata of outputs glint wrote) without the module. Private to io/.
 #pragma once
 
 #include <optional>

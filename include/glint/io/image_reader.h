@@ -1,5 +1,7 @@
-// Reads image files with OpenImageIO: whole images for tests and tools, and images a scene
-// names (heightfields), whose failures become diagnostics at the scene's `image "PATH"` value.
+// Reads image files with OpenImageIO (the headers of plain RGB/RGBA PNG files with libpng, as
+// OIIO reports them, so that the batch's up-to-date check does not load OIIO): whole images for
+// tests and tools, and images a scene names (heightfields), whose failures become diagnostics
+// at the scene's `image "PATH"` value.
 // Does not colour-convert, and does not decide what an image means (scene/ does).
 #pragma once
 

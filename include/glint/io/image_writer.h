@@ -1,9 +1,10 @@
-// Writes image files with OpenImageIO (io/image_reader.h reads them). The format comes from the
-// extension: EXR keeps every channel as half or float; PNG, TIFF and JPEG get the R, G, B channels
-// only, quantised like OIIO does (NaN -> 0, else clamp(roundf(x * max))). OIIO encodes in memory;
-// the bytes are written here, atomically: a temporary file in the destination's directory, then
-// a rename. A destination that is a symbolic link (dangling or not) is refused, never replaced
-// or written through. Does not colour-convert; pixels are written as given.
+// Writes image files: PNG with libpng, EXR, TIFF and JPEG with OpenImageIO (io/image_reader.h
+// reads them). The format comes from the extension: EXR keeps every channel as half or float;
+// PNG, TIFF and JPEG get the R, G, B channels only, quantised like OIIO does (NaN -> 0, else
+// clamp(roundf(x * max))). The encoder works in memory; the bytes are written here, atomically: a
+// temporary file in the destination's directory, then a rename. A destination that is a symbolic
+// link (dangling or not) is refused, never replaced or written through. Does not colour-convert;
+// pixels are written as given.
 #pragma once
 
 #include <optional>
@@ -67,8 +68,8 @@ const char* to_string(PixelType type);
 // Which channels go to the file:
 //   EXR: all of them, in order (beauty plus layers such as "diffuse.R"), zip compression.
 //   PNG, JPEG, TIFF: R, G, B (looked up by name); PNG and TIFF also A, straight, when
-//     options.alpha is set (OIIO's PNG writer would otherwise un-premultiply quantised values
-//     in integers). Without it every 8/16-bit format holds the same display-encoded RGB.
+//     options.alpha is set (OIIO's writers would otherwise un-premultiply quantised values in
+//     integers). Without it every 8/16-bit format holds the same display-encoded RGB.
 //   Metadata: PNG and EXR keep every attribute; TIFF and JPEG carry the "glint:*" ones in
 //     their ImageDescription, which read_image_info unpacks (io/metadata.h).
 // Valid types: EXR half/float32, PNG and TIFF uint8/uint16, JPEG uint8. An invalid

@@ -231,7 +231,9 @@ TEST(RunJob, SummaryCountsTrianglesWithoutMeshes) {
     EXPECT_EQ(text(r), "");
     EXPECT_EQ(r.scene.objects, 2u);
     EXPECT_EQ(r.scene.triangles, 112u) << int(mode);
-    if (mode == JobMode::render) EXPECT_EQ(r.stats.triangles, 112u);
+    if (mode == JobMode::render) {
+      EXPECT_EQ(r.stats.triangles, 112u);
+    }
   }
 }
 

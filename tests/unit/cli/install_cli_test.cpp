@@ -88,7 +88,8 @@ std::string complete(const fs::path& cwd, const std::string& words) {
                                "/completions/glint.bash'\nCOMP_WORDS=(" + words +
                                ")\nCOMP_CWORD=$(( ${#COMP_WORDS[@]} - 1 ))\n_glint\n"
                                "printf '%s\\n' \"${COMPREPLY[@]}\" | sort\n");
-  return test::run_program("/bin/bash", "'" + script.string() + "'", cwd).out;
+  const std::string quoted = std::string("'").append(script.string()).append("'");
+  return test::run_program("/bin/bash", quoted, cwd).out;
 }
 
 TEST(InstallCli, BashCompletesCommandsFlagsAndScenes) {

@@ -269,9 +269,11 @@ object o { icosphere 2  material { diffuse [0.8 0.5 0.2] } }
         ASSERT_EQ(code[size_t(c)], want) << x << "," << y << " " << c;
       }
       // Fully covered: the same codes as the opaque render's PNG.
-      if (a == 1)
-        for (int c = 0; c < 3; ++c)
+      if (a == 1) {
+        for (int c = 0; c < 3; ++c) {
           ASSERT_EQ(code[size_t(c)], std::lround(kpng.pixel(x, y)[c] * 255)) << x << "," << y;
+        }
+      }
       partial += a > 0 && a < 1;
     }
   EXPECT_GT(partial, 0);

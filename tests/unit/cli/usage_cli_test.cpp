@@ -118,14 +118,15 @@ TEST(UsageCli, VersionNamesGlintItsCommitAndTheLibraries) {
   std::vector<std::string> lines;
   for (size_t b = 0, e; (e = r.out.find('\n', b)) != std::string::npos; b = e + 1)
     lines.push_back(r.out.substr(b, e - b));
-  ASSERT_EQ(lines.size(), 5u) << r.out;
+  ASSERT_EQ(lines.size(), 6u) << r.out;
   EXPECT_EQ(lines[0].rfind("glint 0.1.0 (commit ", 0), 0u) << lines[0];
   EXPECT_NE(lines[0].find("unknown"), 13u) << "configured from a git checkout: " << lines[0];
   EXPECT_EQ(lines[1], "scene format: glint 1");
   EXPECT_EQ(lines[2], "OpenImageIO 2.4.7.1 (image module, loaded on first use)");
-  EXPECT_EQ(lines[3], "OpenColorIO 2.1.2");
-  EXPECT_EQ(lines[4].rfind("oneTBB ", 0), 0u) << lines[4];
-  EXPECT_NE(lines[4].find(" (interface "), std::string::npos) << lines[4];
+  EXPECT_EQ(lines[3], "libpng 1.6.39 (PNG files)");
+  EXPECT_EQ(lines[4], "OpenColorIO 2.1.2");
+  EXPECT_EQ(lines[5].rfind("oneTBB ", 0), 0u) << lines[5];
+  EXPECT_NE(lines[5].find(" (interface "), std::string::npos) << lines[5];
 }
 
 TEST(UsageCli, CheckOfSeveralScenesNamesTheSceneInSetErrors) {

@@ -7,6 +7,8 @@
 #include "io/png_file.h"
 
 #include <gtest/gtest.h>
+#include <strings.h>
+#include <sys/stat.h>
 #include <unistd.h>
 #include <zlib.h>
 
@@ -203,12 +205,14 @@ TEST_F(PngEncoderTest, EveryLevelAndTheUpFilterGiveOiiosBytes) {
 
 TEST_F(PngEncoderTest, ColourSpaceNamesOiioMarksGetTheSameChunks) {
   TestBlock t = test_block(3, PixelType::uint8);
-  for (const char* name : {"sRGB", "srgb", "Linear", "ACEScg", "sRGB - Display"}) {
+  for (const std::string name :
+       {"sRGB", "srgb", "Linear", "ACEScg", "sRGB - Display", "Gamma 2.2 Rec.709 - Texture",
+        "gamma1.8", "Gamma", "GammaCorrected", "Gamma 99", "Gamma 0.5"}) {
     SCOPED_TRACE(name);
     t.block.attributes[3].second = name;
     const std::vector<std::string> types = types_of(chunks(compare_with_oiio(t.block)));
-    const bool srgb = std::string(name) == "sRGB" || std::string(name) == "srgb";
-    const bool linear = std::string(name) == "Linear";
+    const bool srgb = name == "sRGB" || name == "srgb";
+    const bool linear = name == "Linear" || strncasecmp(name.c_str(), "gamma", 5) == 0;
     EXPECT_EQ(std::count(types.begin(), types.end(), "sRGB"), srgb ? 1 : 0);
     EXPECT_EQ(std::count(types.begin(), types.end(), "cHRM"), srgb ? 1 : 0);
     EXPECT_EQ(std::count(types.begin(), types.end(), "gAMA"), srgb || linear ? 1 : 0);
@@ -389,6 +393,10 @@ TEST_F(PngReaderTest, WhatOiioInterpretsIsLeftToOiio) {
                       hand_png(2, 8, chunk("tEXt", text_body("Description", "renamed by OIIO"))));
   expect_left_to_oiio("title.png", hand_png(2, 8, chunk("tEXt", text_body("title", "renamed"))));
   expect_left_to_oiio(
+      "gamma_text.png",
+      hand_png(2, 8,
+               join({chunk("gAMA", be(100000)), chunk("tEXt", text_body("oiio:gamma", "2"))})));
+  expect_left_to_oiio(
       "case.png",
       hand_png(2, 8,
                join({chunk("tEXt", text_body("Key", "a")), chunk("tEXt", text_body("key", "b"))})));
@@ -400,6 +408,11 @@ TEST_F(PngReaderTest, WhatOiioInterpretsIsLeftToOiio) {
   expect_left_to_oiio("short.png", Bytes(whole.begin(), whole.begin() + 20), false);
   expect_left_to_oiio("not.png", Bytes{'G', 'I', 'F', '8', '9', 'a', 0, 0, 0, 0}, false);
   EXPECT_FALSE(read_png_info((m_dir / "missing.png").string()).has_value());
+  // A FIFO or a folder is not opened for reading (a FIFO would block), just declined.
+  ASSERT_EQ(::mkfifo((m_dir / "fifo.png").c_str(), 0600), 0);
+  EXPECT_FALSE(read_png_info((m_dir / "fifo.png").string()).has_value());
+  fs::create_directory(m_dir / "dir.png");
+  EXPECT_FALSE(read_png_info((m_dir / "dir.png").string()).has_value());
 }
 
 TEST(PngEncoder, WhatPngCannotStoreIsRefused) {

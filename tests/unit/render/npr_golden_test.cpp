@@ -70,7 +70,7 @@ TEST_P(NprGolden, MatchesReference) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Scenes, NprGolden, testing::ValuesIn(cases()),
-                         [](const auto& info) { return info.param; });
+                         [](const auto& param_info) { return param_info.param; });
 
 }  // namespace
 }  // namespace glint::render
