@@ -3,7 +3,7 @@
 # runs each for SECONDS (default 60). Fails on any crash, timeout (10 s per input), leak,
 # memory over 2 GiB or sanitizer report; the failing input is left in
 # build-fuzz/findings/<target>/ (copy it to tests/fuzz/regressions/<target>/ once fixed).
-#   scripts/fuzz.sh [SECONDS] [TARGET...]   (targets: scene expression gltf; default all)
+#   scripts/fuzz.sh [SECONDS] [TARGET...]   (targets: scene expression gltf png; default all)
 set -euo pipefail
 seconds=${1:-60}
 shift $(($# > 0 ? 1 : 0))
@@ -11,7 +11,7 @@ root=$(cd "$(dirname "$0")/.." && pwd)
 out=$root/build-fuzz
 cmake -S "$root" -B "$out" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_CXX_COMPILER=clang++-14 -DGLINT_FUZZ=ON -DGLINT_BUILD_BENCH=OFF >/dev/null
-targets=(scene expression gltf)  # as GLINT_FUZZ_TARGETS in tests/CMakeLists.txt
+targets=(scene expression gltf png)  # as GLINT_FUZZ_TARGETS in tests/CMakeLists.txt
 if (($# > 0)); then targets=("$@"); fi
 cmake --build "$out" --target "${targets[@]/#/fuzz_}"
 
@@ -20,10 +20,11 @@ seed_scenes() {
   find "$root/examples" "$root/tests/spec" "$root/tests/diagnostics" \
     "$root/tests/conformance/glint" -name '*.glint' -type f
 }
-mkdir -p "$out/corpus/scene" "$out/corpus/expression" "$out/corpus/gltf"
+mkdir -p "$out/corpus/scene" "$out/corpus/expression" "$out/corpus/gltf" "$out/corpus/png"
 cp "$root"/tests/fuzz/seeds/scene/* "$out/corpus/scene/"
 cp "$root"/tests/fuzz/seeds/expression/* "$out/corpus/expression/"
 cp "$root"/tests/fuzz/seeds/gltf/* "$out/corpus/gltf/"
+cp "$root"/tests/fuzz/seeds/png/* "$out/corpus/png/"
 seed_scenes | while read -r f; do cp "$f" "$out/corpus/scene/seed-$(basename "$(dirname "$f")")-$(basename "$f")"; done
 seed_scenes | xargs grep -ho 'height "[^"]*"' | sed 's/^height "//; s/"$//' | sort -u |
   while IFS= read -r e; do printf '%s' "$e" > "$out/corpus/expression/seed-$(printf '%s' "$e" | md5sum | cut -c1-12)"; done

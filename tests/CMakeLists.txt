@@ -36,7 +36,9 @@ endforeach()
 # separate clang-14 build dir, scripts/fuzz.sh) each target is also a libFuzzer binary, and
 # every glint library is built with the fuzzer's coverage and ASan+UBSan.
 # gltf: a .glb/.gltf through io::load_gltf and scene::import_gltf (seeds: tests/fuzz/seeds/gltf/).
-set(GLINT_FUZZ_TARGETS scene expression gltf)
+# png: glint's own PNG code (src/io/png_file.h): the header reader on arbitrary files, and
+# encode-then-read round trips of small images (seeds: tests/fuzz/seeds/png/).
+set(GLINT_FUZZ_TARGETS scene expression gltf png)
 if(GLINT_FUZZ)
   if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
     message(FATAL_ERROR "GLINT_FUZZ needs clang (configure with CMAKE_CXX_COMPILER=clang++-14)")
@@ -48,6 +50,7 @@ endif()
 foreach(target ${GLINT_FUZZ_TARGETS})
   add_executable(fuzz_replay_${target} fuzz/${target}_fuzz.cpp fuzz/replay_main.cpp)
   target_link_libraries(fuzz_replay_${target} PRIVATE glint_scene)
+  target_include_directories(fuzz_replay_${target} PRIVATE ${PROJECT_SOURCE_DIR}/src)  # io/
   add_test(NAME fuzz.${target}.regressions
            COMMAND fuzz_replay_${target} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/regressions/${target}
                    ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/seeds/${target})
@@ -55,6 +58,7 @@ foreach(target ${GLINT_FUZZ_TARGETS})
   if(GLINT_FUZZ)
     add_executable(fuzz_${target} fuzz/${target}_fuzz.cpp)
     target_link_libraries(fuzz_${target} PRIVATE glint_scene)
+    target_include_directories(fuzz_${target} PRIVATE ${PROJECT_SOURCE_DIR}/src)
     target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
   endif()
 endforeach()

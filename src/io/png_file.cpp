@@ -178,9 +178,15 @@ struct Header {
 };
 
 // Reads the chunks before the first IDAT; false after a libpng error. png_get_IHDR checks
-// the header again (and can png_error), so it runs here too.
-bool read_header(png_structp png, png_infop info, std::FILE* file, Header& h) {
+// the header again (and can png_error), so it runs here too. No chunk may claim more bytes
+// than the file has: libpng allocates a chunk's declared length before reading it (Debian's
+// build sets no limit), so a damaged length would otherwise allocate up to 2 GiB; and libpng
+// only warns about a chunk over the limit (a "benign error") unless benign errors are errors.
+bool read_header(png_structp png, png_infop info, std::FILE* file, png_alloc_size_t max_chunk,
+                 Header& h) {
   if (setjmp(png_jmpbuf(png))) return false;
+  png_set_chunk_malloc_max(png, max_chunk);
+  png_set_benign_errors(png, 0);
   png_init_io(png, file);
   png_read_info(png, info);
   png_get_IHDR(png, info, &h.width, &h.height, &h.depth, &h.colour_type, nullptr, nullptr, nullptr);
@@ -243,9 +249,9 @@ std::optional<ImageFileInfo> info_from(png_structp png, png_infop info, const He
   return out;
 }
 
-// `path` opened for reading if it is a regular file, else null: non-blocking, so that a FIFO
-// put there since the caller's check cannot hang the open.
-std::FILE* open_regular(const std::string& path) {
+// `path` opened for reading if it is a regular file, else null, and its size: non-blocking,
+// so that a FIFO put there since the caller's check cannot hang the open.
+std::FILE* open_regular(const std::string& path, off_t& size) {
   const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
   if (fd < 0) return nullptr;
   struct stat st {};
@@ -253,6 +259,7 @@ std::FILE* open_regular(const std::string& path) {
     ::close(fd);
     return nullptr;
   }
+  size = st.st_size;
   std::FILE* file = ::fdopen(fd, "rb");
   if (file == nullptr) ::close(fd);
   return file;
@@ -283,7 +290,8 @@ class ReadStructs {
 }  // namespace
 
 std::optional<ImageFileInfo> read_png_info(const std::string& path) {
-  const std::unique_ptr<std::FILE, CloseFile> file(open_regular(path));
+  off_t size = 0;
+  const std::unique_ptr<std::FILE, CloseFile> file(open_regular(path, size));
   if (!file) return std::nullopt;
   unsigned char signature[8] = {};
   if (std::fread(signature, 1, sizeof signature, file.get()) != sizeof signature ||
@@ -294,7 +302,8 @@ std::optional<ImageFileInfo> read_png_info(const std::string& path) {
   ReadState state;
   const ReadStructs s(state);
   Header h;
-  if (s.info() == nullptr || !read_header(s.png(), s.info(), file.get(), h) || state.complained) {
+  if (s.info() == nullptr ||
+      !read_header(s.png(), s.info(), file.get(), png_alloc_size_t(size), h) || state.complained) {
     return std::nullopt;
   }
   return info_from(s.png(), s.info(), h);
