@@ -60,6 +60,8 @@ std::string encode(const std::string& path, const PixelBlock& block,
   spec.channelnames = block.channel_names;
   spec.alpha_channel = block.alpha_channel;
   if (block.compression != nullptr) spec.attribute("compression", block.compression);
+  // glint writes PNG itself (io/png_file.h); this PNG path is the reference its test compares
+  // with, byte for byte.
   if (block.png_level >= 0) spec.attribute("png:compressionLevel", block.png_level);
   if (block.png_filter >= 0) spec.attribute("png:filter", block.png_filter);
   for (const auto& [key, value] : block.attributes) spec.attribute(key, value);
