@@ -125,9 +125,8 @@ std::string encode_png(const PixelBlock& block, std::vector<unsigned char>& byte
   // libpng takes non-const rows but only reads them when writing.
   auto* first = static_cast<png_bytep>(const_cast<void*>(block.data));
   for (size_t y = 0; y < rows.size(); ++y) rows[y] = first + y * row_bytes;
-  std::vector<png_text> text(block.attributes.size());
+  std::vector<png_text> text(block.attributes.size());  // value-initialised: lengths 0
   for (size_t i = 0; i < text.size(); ++i) {
-    text[i] = {};
     text[i].compression = PNG_TEXT_COMPRESSION_NONE;
     text[i].key = const_cast<char*>(block.attributes[i].first.c_str());
     text[i].text = const_cast<char*>(block.attributes[i].second.c_str());
